@@ -1,0 +1,127 @@
+cmake_minimum_required(VERSION 3.25)
+project(auvdive VERSION 0.1.0 LANGUAGES C CXX)
+
+# One build for the testbed: per-area static libraries, the `auvdive`
+# program, GoogleTest suites (ctest) and Google Benchmark programs.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AUVDIVE_WERROR "Treat warnings as errors (CI)" OFF)
+option(AUVDIVE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AUVDIVE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(AUVDIVE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(AUVDIVE_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(AUVDIVE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- dependencies: every one a Debian 12 package (scripts/setup) ----------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(mujoco 2.2 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+find_library(CSDP_LIBRARY NAMES sdp REQUIRED)
+find_path(CSDP_INCLUDE_DIR csdp/declarations.h REQUIRED)
+find_package(LAPACK REQUIRED)
+add_library(csdp::csdp INTERFACE IMPORTED)
+target_link_libraries(csdp::csdp INTERFACE ${CSDP_LIBRARY} LAPACK::LAPACK m)
+target_include_directories(csdp::csdp INTERFACE ${CSDP_INCLUDE_DIR}/csdp)
+target_compile_definitions(csdp::csdp INTERFACE NOSHORTS)
+
+# --- one static library per area -------------------------------------------
+# auvdive_area(NAME DIR DEPS...): every .cc in DIR becomes libauvdive_NAME.
+function(auvdive_area name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cc)
+  if(sources)
+    add_library(auvdive_${name} STATIC ${sources})
+    target_include_directories(auvdive_${name} PUBLIC ${CMAKE_SOURCE_DIR})
+    target_link_libraries(auvdive_${name} PUBLIC ${ARGN})
+  else()
+    add_library(auvdive_${name} INTERFACE)
+    target_include_directories(auvdive_${name} INTERFACE ${CMAKE_SOURCE_DIR})
+    target_link_libraries(auvdive_${name} INTERFACE ${ARGN})
+  endif()
+endfunction()
+
+# controllers/: Eigen and their solvers only. No MuJoCo, no files, no clocks.
+auvdive_area(dive_model controllers/model Eigen3::Eigen)
+auvdive_area(observer controllers/observer auvdive_dive_model csdp::csdp)
+auvdive_area(mpc controllers/mpc auvdive_dive_model NLopt::nlopt)
+auvdive_area(baseline controllers/baseline auvdive_dive_model)
+add_library(auvdive_controllers INTERFACE)
+target_link_libraries(auvdive_controllers INTERFACE
+  auvdive_dive_model auvdive_observer auvdive_mpc auvdive_baseline)
+
+# src/: the testbed.
+auvdive_area(model src/model auvdive_dive_model)
+auvdive_area(ocean src/ocean Eigen3::Eigen)
+auvdive_area(report src/report PkgConfig::PLPLOT)
+auvdive_area(physics src/physics auvdive_ocean auvdive_dive_model mujoco::mujoco Threads::Threads)
+auvdive_area(sim src/sim auvdive_model auvdive_ocean auvdive_physics auvdive_controllers
+  auvdive_report yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+auvdive_area(render src/render auvdive_sim auvdive_physics auvdive_ocean mujoco::mujoco
+  PkgConfig::OSMESA PkgConfig::PNG PkgConfig::PLPLOT)
+add_library(auvdive_core INTERFACE)
+target_link_libraries(auvdive_core INTERFACE
+  auvdive_model auvdive_ocean auvdive_physics auvdive_sim auvdive_render auvdive_report)
+
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
+add_executable(auvdive ${app_sources})
+target_link_libraries(auvdive PRIVATE auvdive_core auvdive_controllers CLI11::CLI11)
+target_compile_definitions(auvdive PRIVATE AUVDIVE_VERSION="${PROJECT_VERSION}"
+  AUVDIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# --- tests: one executable per area, tests/<area>/*_test.cc ---------------
+if(AUVDIVE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB test_areas LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/tests/*)
+  foreach(area_dir ${test_areas})
+    if(IS_DIRECTORY ${area_dir})
+      get_filename_component(area ${area_dir} NAME)
+      file(GLOB test_sources CONFIGURE_DEPENDS ${area_dir}/*_test.cc)
+      if(test_sources)
+        add_executable(test_${area} ${test_sources})
+        target_link_libraries(test_${area} PRIVATE auvdive_core auvdive_controllers
+          GTest::gtest GTest::gtest_main GTest::gmock)
+        target_compile_definitions(test_${area} PRIVATE
+          AUVDIVE_BINARY="$<TARGET_FILE:auvdive>"
+          AUVDIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+        add_dependencies(test_${area} auvdive)
+        gtest_discover_tests(test_${area} DISCOVERY_MODE PRE_TEST
+          WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES TIMEOUT 600)
+      endif()
+    endif()
+  endforeach()
+endif()
+
+# --- benchmarks: bench/*.cc, built but not run by the tests ---------------
+if(AUVDIVE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cc)
+  foreach(src ${bench_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE auvdive_core auvdive_controllers benchmark::benchmark)
+    target_compile_definitions(${name} PRIVATE AUVDIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  endforeach()
+endif()

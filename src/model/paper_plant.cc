@@ -1,0 +1,56 @@
+#include "src/model/paper_plant.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace auvdive {
+
+Vector2 slew_and_saturate(const Vector2& fins, const Vector2& cmd, const ActuatorLimits& lim,
+                          double dt) {
+  const Vector2 limit = lim.deflection_limit();
+  const double max_step = lim.rate_limit * dt;
+  Vector2 out;
+  for (int i = 0; i < 2; ++i) {
+    const double step = std::clamp(cmd[i] - fins[i], -max_step, max_step);
+    out[i] = std::clamp(fins[i] + step, -limit[i], limit[i]);
+  }
+  return out;
+}
+
+PaperModelPlant::PaperModelPlant(PaperPlantConfig config) : cfg_(std::move(config)) {
+  const double Ts = cfg_.model.Ts;
+  if (cfg_.mapping == WaveLoadMapping::kPaper) {
+    Dw_ = cfg_.model.D;
+  } else {
+    Dw_.setZero();
+    Dw_(kHeaveVel, 0) = Ts / cfg_.heave_mass;
+    Dw_(kPitchRate, 1) = Ts / cfg_.pitch_inertia;
+  }
+  Dw_ *= cfg_.load_scale;
+}
+
+void PaperModelPlant::reset(const Vector4& x0) {
+  t_ = 0.0;
+  x_ = x0;
+  fins_.setZero();
+  failure_.clear();
+  load_ = cfg_.wave_load ? cfg_.wave_load(t_, x_) : Vector2::Zero();
+}
+
+bool PaperModelPlant::advance(const Vector2& u_cmd, double period) {
+  // The Euler model has one step per Ts; a control period must match it.
+  fins_ = slew_and_saturate(fins_, u_cmd, cfg_.limits, period);
+  const DiveModel& m = cfg_.model;
+  x_ = m.A * x_ + m.g(x_) + m.B * fins_ + Dw_ * load_;
+  t_ += period;
+  if (!x_.allFinite()) {
+    std::ostringstream os;
+    os << "paper plant state is not finite at t = " << t_ << " s";
+    failure_ = os.str();
+    return false;
+  }
+  load_ = cfg_.wave_load ? cfg_.wave_load(t_, x_) : Vector2::Zero();
+  return true;
+}
+
+}  // namespace auvdive

@@ -1,0 +1,33 @@
+// The plant the closed loop drives: the paper's Euler model or the MuJoCo
+// vehicle. The loop does not know which.
+#pragma once
+
+#include <string>
+
+#include "controllers/model/dive_model.h"
+
+namespace auvdive {
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  virtual std::string name() const = 0;
+  // Start from the true state x0 (SNAME [w, q, z, theta]) at t = 0, with
+  // the elevators at zero.
+  virtual void reset(const Vector4& x0) = 0;
+  // Advance by one control period, holding the elevator command u_cmd
+  // ([bow, stern], rad; zero-order hold). Returns false if the physics
+  // failed (NaN, blow-up); failure() then says why.
+  virtual bool advance(const Vector2& u_cmd, double period) = 0;
+  virtual double time() const = 0;
+  // True state, SNAME [heave velocity, pitch rate, depth, pitch].
+  virtual Vector4 state() const = 0;
+  // The elevator deflections actually applied now ([bow, stern], rad).
+  virtual Vector2 fins() const = 0;
+  // The wave heave force and pitch moment on the hull at the current time
+  // (SNAME: force down +, moment nose-up +; N and N m).
+  virtual Vector2 wave_load() const = 0;
+  virtual std::string failure() const = 0;
+};
+
+}  // namespace auvdive

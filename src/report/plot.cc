@@ -1,0 +1,225 @@
+#include "src/report/plot.h"
+
+#include <plplot/plplot.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+
+namespace auvdive::report {
+namespace {
+
+std::mutex& plplot_lock() {
+  static std::mutex m;
+  return m;
+}
+
+// A palette that reads on white: index 0 is the background, 1 the axes.
+constexpr int kPalette[][3] = {
+    {255, 255, 255}, {40, 40, 40},    {31, 119, 180}, {214, 39, 40},  {44, 160, 44},
+    {255, 127, 14},  {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {23, 190, 207},
+    {188, 189, 34},  {127, 127, 127}, {160, 160, 160}};
+constexpr int kFirstLine = 2;
+constexpr int kLineColours = 10;
+constexpr int kGuideColour = 12;
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (std::isfinite(v)) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  void finish(bool pad) {
+    if (!std::isfinite(lo)) {
+      lo = 0.0;
+      hi = 1.0;
+    }
+    if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
+      const double d = std::max(1e-3, 0.05 * std::abs(hi));
+      lo -= d;
+      hi += d;
+    } else if (pad) {
+      const double d = 0.05 * (hi - lo);
+      lo -= d;
+      hi += d;
+    }
+  }
+};
+
+// Draws one polyline, splitting it at non-finite values.
+void draw_line(const std::vector<double>& x, const std::vector<double>& y, bool log_y) {
+  std::vector<PLFLT> xs, ys;
+  auto flush = [&] {
+    if (xs.size() > 1) plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
+    xs.clear();
+    ys.clear();
+  };
+  const size_t n = std::min(x.size(), y.size());
+  for (size_t i = 0; i < n; ++i) {
+    double v = y[i];
+    if (log_y) v = v > 0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN();
+    if (!std::isfinite(x[i]) || !std::isfinite(v)) {
+      flush();
+      continue;
+    }
+    xs.push_back(x[i]);
+    ys.push_back(v);
+  }
+  flush();
+}
+
+void draw_points(const std::vector<double>& x, const std::vector<double>& y) {
+  std::vector<PLFLT> xs, ys;
+  for (size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
+    if (std::isfinite(x[i]) && std::isfinite(y[i])) {
+      xs.push_back(x[i]);
+      ys.push_back(y[i]);
+    }
+  }
+  if (!xs.empty()) plstring(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), "#(210)");
+}
+
+}  // namespace
+
+Series histogram(const std::string& label, const std::vector<double>& values, int bins) {
+  Series s;
+  s.label = label;
+  Range r;
+  for (double v : values) r.add(v);
+  r.finish(false);
+  bins = std::max(bins, 1);
+  std::vector<double> count(bins, 0.0);
+  const double w = (r.hi - r.lo) / bins;
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    int b = static_cast<int>((v - r.lo) / w);
+    count[std::clamp(b, 0, bins - 1)] += 1.0;
+  }
+  s.x.push_back(r.lo);
+  s.y.push_back(0.0);
+  for (int b = 0; b < bins; ++b) {
+    s.x.push_back(r.lo + b * w);
+    s.y.push_back(count[b]);
+    s.x.push_back(r.lo + (b + 1) * w);
+    s.y.push_back(count[b]);
+  }
+  s.x.push_back(r.hi);
+  s.y.push_back(0.0);
+  return s;
+}
+
+bool write_png(const Figure& fig, const std::string& path, std::string* error) {
+  std::error_code ec;
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (fig.panels.empty()) {
+    if (error) *error = "figure has no panels: " + path;
+    return false;
+  }
+  std::lock_guard<std::mutex> lock(plplot_lock());
+
+  const int cols = std::max(1, fig.columns);
+  const int rows = static_cast<int>((fig.panels.size() + cols - 1) / cols);
+  const int height = fig.height > 0 ? fig.height : std::max(450, 300 * rows);
+  const std::string geometry = std::to_string(fig.width) + "x" + std::to_string(height);
+
+  plsstrm(0);
+  plsdev("pngcairo");
+  plsfnam(path.c_str());
+  plsetopt("geometry", geometry.c_str());
+  plscmap0n(16);
+  for (int i = 0; i < static_cast<int>(std::size(kPalette)); ++i) {
+    plscol0(i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
+  }
+  plssub(cols, rows);
+  plinit();
+  plfontld(1);
+
+  for (size_t p = 0; p < fig.panels.size(); ++p) {
+    const Panel& panel = fig.panels[p];
+    pladv(0);
+    plschr(0.0, 0.85);
+    plvpor(0.09, 0.80, 0.14, 0.86);
+
+    Range xr, yr;
+    for (const Series& s : panel.series) {
+      for (double v : s.x) xr.add(v);
+      for (double v : s.y) yr.add(panel.log_y ? (v > 0 ? std::log10(v) : NAN) : v);
+    }
+    for (double g : panel.guides) yr.add(panel.log_y ? std::log10(g) : g);
+    xr.finish(false);
+    yr.finish(true);
+    plwind(xr.lo, xr.hi, yr.lo, yr.hi);
+    plcol0(1);
+    plwidth(1.0);
+    plbox("bcnstg", 0.0, 0, panel.log_y ? "bcnstvgl" : "bcnstvg", 0.0, 0);
+    const std::string top = (p == 0 && !fig.title.empty())
+                                ? fig.title + (panel.title.empty() ? "" : ": " + panel.title)
+                                : panel.title;
+    pllab(fig.xlabel.c_str(), panel.ylabel.c_str(), top.c_str());
+
+    // limits first, underneath the data
+    plcol0(kGuideColour);
+    pllsty(3);
+    for (double g : panel.guides) {
+      const double v = panel.log_y ? std::log10(g) : g;
+      PLFLT gx[2] = {xr.lo, xr.hi}, gy[2] = {v, v};
+      plline(2, gx, gy);
+    }
+
+    std::vector<PLINT> opt, colors, styles, symcolors;
+    std::vector<PLFLT> widths, symscales;
+    std::vector<PLINT> symnumbers;
+    std::vector<const char*> texts, symbols;
+    int next = 0;
+    for (const Series& s : panel.series) {
+      const int c = s.color >= 0 ? kFirstLine + (s.color % kLineColours)
+                                 : kFirstLine + (next++ % kLineColours);
+      plcol0(c);
+      pllsty(s.dashed ? 2 : 1);
+      plwidth(1.6);
+      if (s.points) {
+        draw_points(s.x, s.y);
+      } else {
+        draw_line(s.x, s.y, panel.log_y);
+      }
+      if (!s.label.empty()) {
+        opt.push_back(s.points ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE);
+        colors.push_back(c);
+        styles.push_back(s.dashed ? 2 : 1);
+        widths.push_back(1.6);
+        symcolors.push_back(c);
+        symscales.push_back(1.0);
+        symnumbers.push_back(1);
+        texts.push_back(s.label.c_str());
+        symbols.push_back("#(210)");
+      }
+    }
+    pllsty(1);
+    plwidth(1.0);
+    if (!texts.empty()) {
+      PLFLT lw, lh;
+      const PLINT n = static_cast<PLINT>(texts.size());
+      std::vector<PLINT> text_colors(n, 1), box_colors(n, 0), box_patterns(n, 0);
+      std::vector<PLFLT> box_scales(n, 0.0), box_widths(n, 0.0);
+      pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT |
+               PL_POSITION_OUTSIDE, 0.01, 0.0, 0.1, 0, 1, 1, 0, 0, n, opt.data(), 0.8, 0.7, 1.6,
+               0.0, text_colors.data(), texts.data(), box_colors.data(), box_patterns.data(),
+               box_scales.data(), box_widths.data(), colors.data(), styles.data(), widths.data(),
+               symcolors.data(), symscales.data(), symnumbers.data(), symbols.data());
+    }
+  }
+  plend();
+  if (!std::filesystem::exists(path)) {
+    if (error) *error = "PLplot wrote no file at " + path;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace auvdive::report

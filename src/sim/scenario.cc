@@ -1,0 +1,557 @@
+#include "src/sim/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace auvdive {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+enum class Kind { kDouble, kInt, kInt64, kString, kBool, kDepthRef };
+
+// One scenario key: its dotted path, type, range or choices, and where it
+// lives in the Scenario struct.
+struct Field {
+  std::string path;
+  Kind kind;
+  std::function<void*(Scenario&)> ref;
+  double min = -kInf;  // range of the value as written in the file
+  double max = kInf;
+  bool min_exclusive = false;
+  std::vector<std::string> choices;  // strings: allowed values (empty = any)
+  double scale = 1.0;                // file value * scale = stored value
+  std::string unit;
+};
+
+#define AUVDIVE_REF(member) [](Scenario& s) -> void* { return &s.member; }
+
+Field real(std::string path, std::function<void*(Scenario&)> ref, double lo, double hi,
+           std::string unit, bool lo_exclusive = false) {
+  Field f{std::move(path), Kind::kDouble, std::move(ref), lo, hi, lo_exclusive, {}, 1.0,
+          std::move(unit)};
+  if (f.path.size() > 4 && f.path.compare(f.path.size() - 4, 4, "_deg") == 0) {
+    f.scale = kDeg;
+  }
+  return f;
+}
+Field integer(std::string path, std::function<void*(Scenario&)> ref, double lo, double hi) {
+  return Field{std::move(path), Kind::kInt, std::move(ref), lo, hi, false, {}, 1.0, ""};
+}
+Field choice(std::string path, std::function<void*(Scenario&)> ref,
+             std::vector<std::string> choices) {
+  return Field{std::move(path), Kind::kString, std::move(ref), -kInf, kInf, false,
+               std::move(choices), 1.0, ""};
+}
+Field text(std::string path, std::function<void*(Scenario&)> ref) {
+  return Field{std::move(path), Kind::kString, std::move(ref), -kInf, kInf, false, {}, 1.0, ""};
+}
+Field flag(std::string path, std::function<void*(Scenario&)> ref) {
+  return Field{std::move(path), Kind::kBool, std::move(ref), -kInf, kInf, false, {}, 1.0, ""};
+}
+Field seed(std::string path, std::function<void*(Scenario&)> ref) {
+  return Field{std::move(path), Kind::kInt64, std::move(ref), 0, 9.0e15, false, {}, 1.0, ""};
+}
+
+const std::vector<Field>& schema() {
+  static const std::vector<Field> fields = {
+      text("name", AUVDIVE_REF(name)),
+      real("duration", AUVDIVE_REF(duration), 0.0, 1e6, "s", true),
+      seed("seed", AUVDIVE_REF(seed)),
+
+      choice("plant.type", AUVDIVE_REF(plant.type), {"paper", "mujoco"}),
+      text("plant.model", AUVDIVE_REF(plant.model)),
+      real("plant.timestep", AUVDIVE_REF(plant.timestep), 1e-5, 0.05, "s"),
+      choice("plant.integrator", AUVDIVE_REF(plant.integrator), {"euler", "rk4", "implicit"}),
+      real("plant.wave_update_period", AUVDIVE_REF(plant.wave_update_period), 0.0, 0.5, "s"),
+
+      real("vehicle.speed", AUVDIVE_REF(vehicle.speed), 0.0, 10.0, "m/s", true),
+      real("vehicle.length", AUVDIVE_REF(vehicle.length), 0.1, 100.0, "m"),
+      real("vehicle.diameter", AUVDIVE_REF(vehicle.diameter), 0.01, 10.0, "m"),
+      real("vehicle.heave_mass", AUVDIVE_REF(vehicle.heave_mass), 1.0, 1e7, "kg"),
+      real("vehicle.pitch_inertia", AUVDIVE_REF(vehicle.pitch_inertia), 1.0, 1e8, "kg m^2"),
+
+      choice("controller.type", AUVDIVE_REF(controller.type), {"pid", "pc-nmol", "npc"}),
+      real("controller.period", AUVDIVE_REF(controller.period), 0.001, 10.0, "s"),
+      integer("controller.horizon", AUVDIVE_REF(controller.horizon), 1, 500),
+      integer("controller.control_horizon", AUVDIVE_REF(controller.control_horizon), 1, 50),
+      real("controller.output_weight", AUVDIVE_REF(controller.output_weight), 0.0, 1e9, "", true),
+      real("controller.input_weight", AUVDIVE_REF(controller.input_weight), 0.0, 1e9, "", true),
+      choice("controller.qp_solver", AUVDIVE_REF(controller.qp_solver),
+             {"active-set", "hildreth"}),
+      choice("controller.linearization", AUVDIVE_REF(controller.linearization),
+             {"paper", "taylor", "quasi-lpv"}),
+      integer("controller.hildreth_max_iterations",
+              AUVDIVE_REF(controller.hildreth_max_iterations), 1, 1000000),
+      real("controller.hildreth_tolerance", AUVDIVE_REF(controller.hildreth_tolerance), 0.0, 1.0,
+           "", true),
+      real("controller.soft_penalty", AUVDIVE_REF(controller.soft_penalty), 0.0, 1e12, "", true),
+      choice("controller.prediction_model", AUVDIVE_REF(controller.prediction_model),
+             {"paper", "linear"}),
+      real("controller.pid.depth_kp", AUVDIVE_REF(controller.pid.depth_kp), 0.0, 1e3, ""),
+      real("controller.pid.depth_ki", AUVDIVE_REF(controller.pid.depth_ki), 0.0, 1e3, ""),
+      real("controller.pid.depth_kd", AUVDIVE_REF(controller.pid.depth_kd), 0.0, 1e3, ""),
+      real("controller.pid.pitch_kp", AUVDIVE_REF(controller.pid.pitch_kp), 0.0, 1e3, ""),
+      real("controller.pid.pitch_kd", AUVDIVE_REF(controller.pid.pitch_kd), 0.0, 1e3, ""),
+      real("controller.pid.integral_limit", AUVDIVE_REF(controller.pid.integral_limit), 0.0, 1e6,
+           "m s"),
+      integer("controller.npc.max_iterations", AUVDIVE_REF(controller.npc.max_iterations), 1,
+              100000),
+      real("controller.npc.max_time", AUVDIVE_REF(controller.npc.max_time), 0.0, 60.0, "s", true),
+      real("controller.npc.tolerance", AUVDIVE_REF(controller.npc.tolerance), 0.0, 1.0, "", true),
+      flag("controller.npc.force_failure", AUVDIVE_REF(controller.npc.force_failure)),
+
+      choice("observer.type", AUVDIVE_REF(observer.type), {"truth", "roso", "foso"}),
+      choice("observer.gain", AUVDIVE_REF(observer.gain), {"lmi", "paper"}),
+      real("observer.lipschitz", AUVDIVE_REF(observer.lipschitz), 0.0, 1e3, ""),
+      real("observer.initial.heave_vel", AUVDIVE_REF(observer.heave_vel), -10, 10, "m/s"),
+      real("observer.initial.pitch_rate", AUVDIVE_REF(observer.pitch_rate), -10, 10, "rad/s"),
+      real("observer.initial.depth", AUVDIVE_REF(observer.depth), -100, 1000, "m"),
+      real("observer.initial.pitch_deg", AUVDIVE_REF(observer.pitch), -90, 90, "deg"),
+      flag("observer.compare", AUVDIVE_REF(observer.compare)),
+
+      Field{"reference.depth", Kind::kDepthRef, AUVDIVE_REF(reference.depth), -100, 1000,
+            false, {}, 1.0, "m"},
+      real("reference.pitch_deg", AUVDIVE_REF(reference.pitch), -90, 90, "deg"),
+
+      real("constraints.bow_limit_deg", AUVDIVE_REF(constraints.bow_limit), 0, 90, "deg", true),
+      real("constraints.stern_limit_deg", AUVDIVE_REF(constraints.stern_limit), 0, 90, "deg",
+           true),
+      real("constraints.fin_rate_limit_deg_s", AUVDIVE_REF(constraints.fin_rate_limit), 0, 1000,
+           "deg/s", true),
+      real("constraints.pitch_limit_deg", AUVDIVE_REF(constraints.pitch_limit), 0, 90, "deg",
+           true),
+      real("constraints.depth_min", AUVDIVE_REF(constraints.depth_min), -100, 1000, "m"),
+      real("constraints.depth_max", AUVDIVE_REF(constraints.depth_max), -100, 1000, "m"),
+
+      real("initial.depth", AUVDIVE_REF(initial.depth), -10, 1000, "m"),
+      real("initial.pitch_deg", AUVDIVE_REF(initial.pitch), -90, 90, "deg"),
+      real("initial.heave_vel", AUVDIVE_REF(initial.heave_vel), -10, 10, "m/s"),
+      real("initial.pitch_rate", AUVDIVE_REF(initial.pitch_rate), -10, 10, "rad/s"),
+
+      real("sensors.depth_noise_std", AUVDIVE_REF(sensors.depth_noise_std), 0, 10, "m"),
+      real("sensors.pitch_noise_std_deg", AUVDIVE_REF(sensors.pitch_noise_std), 0, 45, "deg"),
+      integer("sensors.delay_steps", AUVDIVE_REF(sensors.delay_steps), 0, 1000),
+
+      choice("waves.spectrum", AUVDIVE_REF(waves.spectrum),
+             {"none", "pierson-moskowitz", "jonswap"}),
+      real("waves.significant_height", AUVDIVE_REF(waves.significant_height), 0, 20, "m"),
+      real("waves.peak_period", AUVDIVE_REF(waves.peak_period), 0.5, 60, "s"),
+      choice("waves.period_convention", AUVDIVE_REF(waves.period_convention),
+             {"peak", "mean", "zero-crossing"}),
+      real("waves.jonswap_gamma", AUVDIVE_REF(waves.jonswap_gamma), 1.0, 10.0, ""),
+      real("waves.encounter_angle_deg", AUVDIVE_REF(waves.encounter_angle), -360, 360, "deg"),
+      integer("waves.components", AUVDIVE_REF(waves.components), 1, 100000),
+      real("waves.omega_min", AUVDIVE_REF(waves.omega_min), 0.0, 100, "rad/s", true),
+      real("waves.omega_max", AUVDIVE_REF(waves.omega_max), 0.0, 100, "rad/s", true),
+      real("waves.drag_coefficient", AUVDIVE_REF(waves.drag_coefficient), 0, 10, ""),
+      real("waves.inertia_coefficient", AUVDIVE_REF(waves.inertia_coefficient), 0, 10, ""),
+      seed("waves.seed", AUVDIVE_REF(waves.seed)),
+      integer("waves.strips", AUVDIVE_REF(waves.strips), 2, 1000),
+      choice("waves.load_mapping", AUVDIVE_REF(waves.load_mapping), {"physical", "paper"}),
+      real("waves.load_scale", AUVDIVE_REF(waves.load_scale), 0, 1e3, ""),
+
+      real("perturb.mass", AUVDIVE_REF(perturb.mass), 0.1, 10, "", true),
+      real("perturb.buoyancy", AUVDIVE_REF(perturb.buoyancy), 0.1, 10, "", true),
+      real("perturb.added_mass", AUVDIVE_REF(perturb.added_mass), 0.0, 10, ""),
+      real("perturb.drag", AUVDIVE_REF(perturb.drag), 0.0, 10, ""),
+      real("perturb.lift", AUVDIVE_REF(perturb.lift), 0.0, 10, ""),
+      real("perturb.fin_area", AUVDIVE_REF(perturb.fin_area), 0.0, 10, ""),
+      real("perturb.cg_x", AUVDIVE_REF(perturb.cg_x), -2, 2, "m"),
+      real("perturb.cg_z", AUVDIVE_REF(perturb.cg_z), -1, 1, "m"),
+
+      real("metrics.settling_band", AUVDIVE_REF(metrics.settling_band), 0, 100, "m", true),
+      real("metrics.steady_start", AUVDIVE_REF(metrics.steady_start), 0, 1e6, "s"),
+
+      integer("render.fps", AUVDIVE_REF(render.fps), 1, 240),
+      integer("render.width", AUVDIVE_REF(render.width), 16, 7680),
+      integer("render.height", AUVDIVE_REF(render.height), 16, 4320),
+      choice("render.camera", AUVDIVE_REF(render.camera), {"side", "chase", "below", "above"}),
+  };
+  return fields;
+}
+
+#undef AUVDIVE_REF
+
+std::string describe(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  return "a mapping";
+}
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return buf;
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what,
+                       const YAML::Node& got) {
+  std::ostringstream os;
+  os << source << ": " << key << ": expected " << what << ", got " << describe(got);
+  if (got.IsDefined() && got.Mark().line >= 0) os << " (line " << got.Mark().line + 1 << ")";
+  throw ScenarioError(os.str());
+}
+
+std::string range_text(const Field& f, const char* noun) {
+  std::ostringstream os;
+  os << noun;
+  const bool lo = std::isfinite(f.min), hi = std::isfinite(f.max);
+  if (lo && hi) {
+    os << " in " << (f.min_exclusive ? "(" : "[") << fmt(f.min) << ", " << fmt(f.max) << "]";
+  } else if (lo) {
+    os << (f.min_exclusive ? " > " : " >= ") << fmt(f.min);
+  }
+  if (!f.unit.empty()) os << " " << f.unit;
+  return os.str();
+}
+
+bool in_range(const Field& f, double v) {
+  if (!std::isfinite(v)) return false;
+  if (f.min_exclusive ? v <= f.min : v < f.min) return false;
+  return v <= f.max;
+}
+
+double read_number(const YAML::Node& n, bool* ok) {
+  *ok = false;
+  if (!n.IsScalar()) return 0;
+  const std::string& s = n.Scalar();
+  if (s.empty()) return 0;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0') return 0;
+  *ok = true;
+  return v;
+}
+
+void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::string& source) {
+  void* p = f.ref(s);
+  bool ok = false;
+  switch (f.kind) {
+    case Kind::kDouble: {
+      const double v = read_number(n, &ok);
+      if (!ok || !in_range(f, v)) fail(source, f.path, range_text(f, "a number"), n);
+      *static_cast<double*>(p) = v * f.scale;
+      break;
+    }
+    case Kind::kInt:
+    case Kind::kInt64: {
+      const double v = read_number(n, &ok);
+      if (!ok || v != std::floor(v) || !in_range(f, v)) {
+        fail(source, f.path, range_text(f, "an integer"), n);
+      }
+      if (f.kind == Kind::kInt) {
+        *static_cast<int*>(p) = static_cast<int>(v);
+      } else {
+        *static_cast<std::int64_t*>(p) = static_cast<std::int64_t>(v);
+      }
+      break;
+    }
+    case Kind::kString: {
+      if (!n.IsScalar()) fail(source, f.path, "a string", n);
+      const std::string v = n.Scalar();
+      if (!f.choices.empty() &&
+          std::find(f.choices.begin(), f.choices.end(), v) == f.choices.end()) {
+        std::string what = "one of";
+        for (const auto& c : f.choices) what += " '" + c + "'";
+        fail(source, f.path, what, n);
+      }
+      *static_cast<std::string*>(p) = v;
+      break;
+    }
+    case Kind::kBool: {
+      const std::string v = n.IsScalar() ? n.Scalar() : "";
+      if (v == "true" || v == "yes" || v == "on") {
+        *static_cast<bool*>(p) = true;
+      } else if (v == "false" || v == "no" || v == "off") {
+        *static_cast<bool*>(p) = false;
+      } else {
+        fail(source, f.path, "true or false", n);
+      }
+      break;
+    }
+    case Kind::kDepthRef: {
+      auto& pts = *static_cast<std::vector<std::pair<double, double>>*>(p);
+      pts.clear();
+      const double v = read_number(n, &ok);
+      if (ok) {
+        if (!in_range(f, v)) fail(source, f.path, range_text(f, "a depth"), n);
+        pts.push_back({0.0, v});
+        break;
+      }
+      const std::string what = "a depth in metres or a list of [time, depth] points";
+      if (!n.IsSequence() || n.size() == 0) fail(source, f.path, what, n);
+      for (size_t i = 0; i < n.size(); ++i) {
+        const YAML::Node& pt = n[i];
+        const std::string key = f.path + "[" + std::to_string(i) + "]";
+        if (!pt.IsSequence() || pt.size() != 2) fail(source, key, "a [time, depth] pair", pt);
+        bool ok_t = false, ok_d = false;
+        const double t = read_number(pt[0], &ok_t), d = read_number(pt[1], &ok_d);
+        if (!ok_t || !std::isfinite(t) || t < 0) fail(source, key, "a time >= 0 s", pt[0]);
+        if (!ok_d || !in_range(f, d)) fail(source, key, range_text(f, "a depth"), pt[1]);
+        if (!pts.empty() && t <= pts.back().first) {
+          fail(source, key, "times in increasing order", pt[0]);
+        }
+        pts.push_back({t, d});
+      }
+      break;
+    }
+  }
+}
+
+// Keys valid directly under `prefix` ("" for the top), for messages.
+std::string keys_under(const std::string& prefix) {
+  std::set<std::string> keys;
+  for (const Field& f : schema()) {
+    if (f.path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = f.path.substr(prefix.size());
+    keys.insert(rest.substr(0, rest.find('.')));
+  }
+  std::string out;
+  for (const auto& k : keys) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+const Field* find_field(const std::string& path) {
+  for (const Field& f : schema()) {
+    if (f.path == path) return &f;
+  }
+  return nullptr;
+}
+
+bool is_prefix(const std::string& path) {
+  const std::string p = path + ".";
+  for (const Field& f : schema()) {
+    if (f.path.compare(0, p.size(), p) == 0) return true;
+  }
+  return false;
+}
+
+void walk(const YAML::Node& map, const std::string& prefix, Scenario& s,
+          const std::string& source) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (const Field* f = find_field(path)) {
+      read_field(*f, it->second, s, source);
+    } else if (is_prefix(path)) {
+      if (!it->second.IsMap()) fail(source, path, "a mapping of " + keys_under(path + "."),
+                                    it->second);
+      walk(it->second, path, s, source);
+    } else {
+      std::ostringstream os;
+      os << source << ": " << path << ": unknown key";
+      if (it->first.Mark().line >= 0) os << " (line " << it->first.Mark().line + 1 << ")";
+      os << "; expected one of: " << keys_under(prefix.empty() ? "" : prefix + ".");
+      throw ScenarioError(os.str());
+    }
+  }
+}
+
+void check(bool ok, const std::string& source, const std::string& msg) {
+  if (!ok) throw ScenarioError(source + ": " + msg);
+}
+
+// Checks that involve more than one key.
+void validate(const Scenario& s, const std::string& src) {
+  check(s.constraints.depth_min < s.constraints.depth_max, src,
+        "constraints.depth_min must be below constraints.depth_max");
+  check(s.controller.control_horizon <= s.controller.horizon, src,
+        "controller.control_horizon must not exceed controller.horizon");
+  check(s.waves.omega_min < s.waves.omega_max, src,
+        "waves.omega_min must be below waves.omega_max");
+  if (s.plant.type == "paper") {
+    check(std::abs(s.controller.period - 0.1) < 1e-12, src,
+          "controller.period: the paper plant is the Euler model at Ts = 0.1 s; expected 0.1, "
+          "got " + fmt(s.controller.period));
+  } else {
+    const double n = s.controller.period / s.plant.timestep;
+    check(std::abs(n - std::round(n)) < 1e-6 && std::round(n) >= 1, src,
+          "plant.timestep must divide controller.period (" + fmt(s.plant.timestep) + " into " +
+              fmt(s.controller.period) + ")");
+  }
+  if (s.controller.type != "pid") {
+    check(std::abs(s.controller.period - 0.1) < 1e-12, src,
+          "controller.period: the predictive controllers use the paper's model at Ts = 0.1 s; "
+          "expected 0.1, got " + fmt(s.controller.period));
+  }
+}
+
+
+void apply_override(YAML::Node& root, const Override& o, const std::string& source) {
+  // The path must name a key of the schema, so a typo is caught here with
+  // the same message as in a file.
+  const Field* f = find_field(o.path);
+  if (!f) {
+    const auto dot = o.path.rfind('.');
+    const std::string prefix = dot == std::string::npos ? "" : o.path.substr(0, dot + 1);
+    throw ScenarioError("--set " + o.path + ": unknown key; expected one of: " +
+                        keys_under(prefix));
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("--set " + o.path + "=" + o.value + ": not a YAML value: " + e.what());
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(o.path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  // Rebuild the chain of maps (yaml-cpp nodes are references).
+  std::vector<YAML::Node> chain{root};
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = chain.back()[parts[i]];
+    if (!next.IsDefined() || next.IsNull()) {
+      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next = chain.back()[parts[i]];
+    }
+    if (!next.IsMap()) {
+      throw ScenarioError(source + ": " + o.path + ": cannot set inside a non-mapping value");
+    }
+    chain.push_back(next);
+  }
+  chain.back()[parts.back()] = value;
+}
+
+}  // namespace
+
+double Scenario::depth_ref(double t) const {
+  const auto& p = reference.depth;
+  if (p.empty()) return 0.0;
+  if (t <= p.front().first) return p.front().second;
+  for (size_t i = 1; i < p.size(); ++i) {
+    if (t < p[i].first) {
+      const double a = (t - p[i - 1].first) / (p[i].first - p[i - 1].first);
+      return p[i - 1].second + a * (p[i].second - p[i - 1].second);
+    }
+  }
+  return p.back().second;
+}
+
+std::string Scenario::model_path() const {
+  std::filesystem::path m(plant.model);
+  if (m.is_absolute()) return m.string();
+  // Relative paths are tried against the scenario's directory, then the
+  // directory above it (scenarios/ sits beside models/), then as given.
+  for (const std::filesystem::path base :
+       {std::filesystem::path(source_dir), std::filesystem::path(source_dir).parent_path()}) {
+    if (base.empty()) continue;
+    const auto candidate = base / m;
+    if (std::filesystem::exists(candidate)) return candidate.string();
+  }
+  return m.string();
+}
+
+Override parse_override(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ScenarioError("--set " + text + ": expected key.path=value");
+  }
+  return Override{text.substr(0, eq), text.substr(eq + 1)};
+}
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
+                        const std::vector<Override>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source + ": not valid YAML: " + e.what());
+  }
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw ScenarioError(source + ": expected a mapping of scenario keys");
+  for (const Override& o : overrides) apply_override(root, o, source);
+
+  Scenario s;
+  s.source = source;
+  s.source_dir = std::filesystem::path(source).parent_path().string();
+  walk(root, "", s, source);
+  validate(s, source);
+  return s;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), path, overrides);
+}
+
+std::string scenario_to_yaml(const Scenario& s_in) {
+  Scenario s = s_in;  // the accessors take a mutable reference
+  YAML::Node root(YAML::NodeType::Map);
+  for (const Field& f : schema()) {
+    std::vector<std::string> parts;
+    std::stringstream ss(f.path);
+    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+    std::vector<YAML::Node> chain{root};
+    for (size_t i = 0; i + 1 < parts.size(); ++i) {
+      YAML::Node next = chain.back()[parts[i]];
+      if (!next.IsDefined()) {
+        chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+        next = chain.back()[parts[i]];
+      }
+      chain.push_back(next);
+    }
+    YAML::Node leaf;
+    void* p = f.ref(s);
+    switch (f.kind) {
+      case Kind::kDouble:
+        leaf = fmt(*static_cast<double*>(p) / f.scale);
+        break;
+      case Kind::kInt:
+        leaf = *static_cast<int*>(p);
+        break;
+      case Kind::kInt64:
+        leaf = std::to_string(*static_cast<std::int64_t*>(p));
+        break;
+      case Kind::kString:
+        leaf = *static_cast<std::string*>(p);
+        break;
+      case Kind::kBool:
+        leaf = *static_cast<bool*>(p) ? "true" : "false";
+        break;
+      case Kind::kDepthRef: {
+        const auto& pts = *static_cast<std::vector<std::pair<double, double>>*>(p);
+        if (pts.size() == 1 && pts[0].first == 0.0) {
+          leaf = fmt(pts[0].second);
+        } else {
+          leaf = YAML::Node(YAML::NodeType::Sequence);
+          for (const auto& [t, d] : pts) {
+            YAML::Node pt(YAML::NodeType::Sequence);
+            pt.SetStyle(YAML::EmitterStyle::Flow);
+            pt.push_back(fmt(t));
+            pt.push_back(fmt(d));
+            leaf.push_back(pt);
+          }
+        }
+        break;
+      }
+    }
+    chain.back()[parts.back()] = leaf;
+  }
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::vector<std::string> scenario_keys() {
+  std::vector<std::string> keys;
+  for (const Field& f : schema()) keys.push_back(f.path);
+  return keys;
+}
+
+}  // namespace auvdive
