@@ -1,0 +1,63 @@
+// auvdive: depth and pitch control of an AUV near the sea surface.
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+
+#include "src/app/commands.h"
+#include "src/sim/scenario.h"
+
+namespace auvdive::app {
+namespace {
+
+struct Entry {
+  int order;
+  RegisterFn fn;
+};
+
+std::vector<Entry>& registry() {
+  static std::vector<Entry> r;
+  return r;
+}
+
+}  // namespace
+
+CommandRegistrar::CommandRegistrar(int order, RegisterFn fn) { registry().push_back({order, fn}); }
+
+std::vector<RegisterFn> registered_commands() {
+  std::vector<Entry> r = registry();
+  std::stable_sort(r.begin(), r.end(), [](const Entry& a, const Entry& b) { return a.order < b.order; });
+  std::vector<RegisterFn> out;
+  for (const Entry& e : r) out.push_back(e.fn);
+  return out;
+}
+
+void add_set_option(CLI::App* cmd, std::vector<std::string>* sets) {
+  cmd->add_option("--set", *sets, "Override a scenario key: key.path=value (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+}
+
+}  // namespace auvdive::app
+
+int main(int argc, char** argv) {
+  using namespace auvdive;
+  CLI::App app{"auvdive: depth and pitch control of an autonomous underwater vehicle near the "
+               "sea surface (ROSO, PC-NMOL, FOSO, NPC; paper model or MuJoCo physics)"};
+  app.set_version_flag("--version", AUVDIVE_VERSION);
+  app.require_subcommand(1);
+  int exit_code = 0;
+  for (app::RegisterFn fn : app::registered_commands()) fn(app, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "auvdive: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "auvdive: error: %s\n", e.what());
+    return 1;
+  }
+  return exit_code;
+}

@@ -1,0 +1,61 @@
+// Morison strip loads on a slender hull in waves: relative-velocity
+// cross-flow drag and fluid-acceleration inertia, integrated over strips.
+//
+// The body's own added mass belongs to the body (in MuJoCo: joint
+// armature; for the paper plant: the effective mass), so the inertia term
+// here acts on the FLUID acceleration only: dZ = rho Cm A dw_fluid dx with
+// Cm = 1 + Ca (Froude-Krylov plus diffraction), never Cm (dw_fluid - dw_body).
+#pragma once
+
+#include <vector>
+
+#include "src/ocean/wave_field.h"
+
+namespace auvdive::ocean {
+
+inline constexpr double kWaterDensity = 1025.0;  // sea water [kg/m^3]
+inline constexpr double kGravity = 9.81;          // [m/s^2]
+
+// The hull cut into strips, in the body frame.
+struct HullStrips {
+  std::vector<double> x;         // station, forward of the CG + [m]
+  std::vector<double> diameter;  // local diameter [m]
+  std::vector<double> dx;        // strip length [m]
+};
+
+// n equal strips over `length`, centred on the CG, with a shaped profile:
+// elliptic nose over the first `nose_fraction` of the length and a conical
+// tail over the last `tail_fraction` (0 and 0 give a plain cylinder).
+HullStrips make_hull_strips(double length, double diameter, int n, double nose_fraction = 0.0,
+                            double tail_fraction = 0.0);
+
+struct MorisonCoefficients {
+  double drag = 0.65;     // Cd on the local diameter
+  double inertia = 1.95;  // Cm = 1 + Ca on the fluid acceleration
+};
+
+// The vehicle's pose and velocity in SNAME (depth, w down +; pitch, q nose-up +).
+struct HullMotion {
+  double x = 0;      // earth position of the CG along the course [m]
+  double depth = 0;  // depth of the CG [m]
+  double pitch = 0;  // [rad]
+  double u = 0;      // surge velocity [m/s] (unused by the vertical loads)
+  double w = 0;      // heave velocity, body frame, down + [m/s]
+  double q = 0;      // pitch rate [rad/s]
+};
+
+// The vertical Morison force on one strip, DOWN + [N]: drag on the relative
+// velocity w_rel = w_fluid - w_body and inertia on the fluid acceleration.
+double morison_strip_force(double diameter, double dx, double w_rel, double dw_fluid,
+                           const MorisonCoefficients& c, double rho = kWaterDensity);
+
+struct HullLoad {
+  double heave_force = 0;   // Z, down + [N]
+  double pitch_moment = 0;  // M, nose-up + [N m]; M = -sum(x dZ)
+};
+
+// Heave force and pitch moment from waves on the whole hull at time t.
+HullLoad morison_hull_load(const WaveField& waves, const HullStrips& strips,
+                           const MorisonCoefficients& c, const HullMotion& m, double t);
+
+}  // namespace auvdive::ocean
