@@ -17,7 +17,7 @@ option(AUVDIVE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(AUVDIVE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(AUVDIVE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 if(AUVDIVE_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -3,6 +3,7 @@
 // reset; nothing here reads files or clocks.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>

@@ -41,9 +41,12 @@ Field real(std::string path, std::function<void*(Scenario&)> ref, double lo, dou
            std::string unit, bool lo_exclusive = false) {
   Field f{std::move(path), Kind::kDouble, std::move(ref), lo, hi, lo_exclusive, {}, 1.0,
           std::move(unit)};
-  if (f.path.size() > 4 && f.path.compare(f.path.size() - 4, 4, "_deg") == 0) {
-    f.scale = kDeg;
-  }
+  // keys ending in _deg (angles) or _deg_s (angular rates) take degrees
+  auto ends_with = [&](const char* suffix) {
+    const std::string x(suffix);
+    return f.path.size() > x.size() && f.path.compare(f.path.size() - x.size(), x.size(), x) == 0;
+  };
+  if (ends_with("_deg") || ends_with("_deg_s")) f.scale = kDeg;
   return f;
 }
 Field integer(std::string path, std::function<void*(Scenario&)> ref, double lo, double hi) {
@@ -445,7 +448,7 @@ std::string Scenario::model_path() const {
   if (m.is_absolute()) return m.string();
   // Relative paths are tried against the scenario's directory, then the
   // directory above it (scenarios/ sits beside models/), then as given.
-  for (const std::filesystem::path base :
+  for (const std::filesystem::path& base :
        {std::filesystem::path(source_dir), std::filesystem::path(source_dir).parent_path()}) {
     if (base.empty()) continue;
     const auto candidate = base / m;

@@ -6,6 +6,7 @@
 // a key cannot be read in one place and forgotten in another.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -38,9 +39,9 @@ struct ScenarioVehicle {
 };
 
 struct ScenarioPid {
-  double depth_kp = 0.05;   // heave acceleration per metre of depth error [1/s^2]
+  double depth_kp = 0.2;    // heave acceleration per metre of depth error [1/s^2]
   double depth_ki = 0.002;  // [1/s^3]
-  double depth_kd = 0.35;   // per m/s of depth rate [1/s]
+  double depth_kd = 0.4;    // per m/s of depth rate [1/s]
   double pitch_kp = 0.5;    // pitch acceleration per rad of pitch error [1/s^2]
   double pitch_kd = 1.2;    // per rad/s of pitch rate [1/s]
   double integral_limit = 2.0;  // |integral of depth error| cap [m s]

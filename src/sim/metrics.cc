@@ -1,0 +1,152 @@
+#include "src/sim/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace auvdive {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t i = static_cast<size_t>(std::floor(pos));
+  if (i + 1 >= v.size()) return v.back();
+  return v[i] + (pos - i) * (v[i + 1] - v[i]);
+}
+
+namespace {
+
+double rms(double sum_sq, int n) {
+  return n > 0 ? std::sqrt(sum_sq / n) : std::numeric_limits<double>::quiet_NaN();
+}
+
+double stddev(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  double mean = 0;
+  for (double x : v) mean += x;
+  mean /= v.size();
+  double ss = 0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  return std::sqrt(ss / (v.size() - 1));
+}
+
+}  // namespace
+
+Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
+  Metrics m;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (rows.empty()) {
+    m.settling_time = nan;
+    m.depth_rmse_settled = nan;
+    return m;
+  }
+  const double Ts = s.controller.period;
+  const auto& c = s.constraints;
+  const double fin_tol = 1e-9, rate_tol = 1e-6;
+
+  // depth tracking
+  const double ref_final = rows.back().ref[0];
+  const double step_dir = ref_final >= rows.front().x[kDepth] ? 1.0 : -1.0;
+  double ss_all = 0, ss_settled = 0, ss_pitch = 0;
+  int n_settled = 0;
+  double last_outside = -1.0;
+  bool ever_outside = false;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const LogRow& r = rows[k];
+    const double e = r.x[kDepth] - r.ref[0];
+    if (k + 1 < rows.size()) m.depth_iae += std::abs(e) * Ts;
+    ss_all += e * e;
+    ss_pitch += (r.x[kPitch] - r.ref[1]) * (r.x[kPitch] - r.ref[1]);
+    if (r.t >= s.metrics.steady_start - 1e-9) {
+      ss_settled += e * e;
+      ++n_settled;
+    }
+    if (std::abs(e) > s.metrics.settling_band) {
+      ever_outside = true;
+      last_outside = r.t;
+    }
+    m.depth_overshoot = std::max(m.depth_overshoot, step_dir * (r.x[kDepth] - ref_final));
+    m.max_abs_pitch = std::max(m.max_abs_pitch, std::abs(r.x[kPitch]));
+    m.max_abs_bow = std::max(m.max_abs_bow, std::abs(r.fins[kBow]));
+    m.max_abs_stern = std::max(m.max_abs_stern, std::abs(r.fins[kStern]));
+  }
+  const int n = static_cast<int>(rows.size());
+  m.depth_rmse = rms(ss_all, n);
+  m.pitch_rmse = rms(ss_pitch, n);
+  m.depth_rmse_settled = rms(ss_settled, n_settled);
+  if (!ever_outside) {
+    m.settling_time = 0.0;
+  } else if (last_outside >= rows.back().t - 1e-9) {
+    m.settling_time = nan;
+  } else {
+    m.settling_time = last_outside + Ts;
+  }
+  // the overshoot is past the final reference only when the run crossed it
+  // after approaching from the other side
+  if (m.depth_overshoot < 0) m.depth_overshoot = 0;
+
+  // elevators: rates, travel, constraint violations
+  double ss_bow_rate = 0, ss_stern_rate = 0;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const LogRow& r = rows[k];
+    bool fins_bad = std::abs(r.fins[kBow]) > c.bow_limit + fin_tol ||
+                    std::abs(r.fins[kStern]) > c.stern_limit + fin_tol;
+    bool rate_bad = false;
+    if (k > 0) {
+      const Vector2 rate = (r.fins - rows[k - 1].fins) / Ts;
+      m.max_abs_bow_rate = std::max(m.max_abs_bow_rate, std::abs(rate[kBow]));
+      m.max_abs_stern_rate = std::max(m.max_abs_stern_rate, std::abs(rate[kStern]));
+      m.bow_travel += std::abs(r.fins[kBow] - rows[k - 1].fins[kBow]);
+      m.stern_travel += std::abs(r.fins[kStern] - rows[k - 1].fins[kStern]);
+      ss_bow_rate += rate[kBow] * rate[kBow];
+      ss_stern_rate += rate[kStern] * rate[kStern];
+      rate_bad = rate.cwiseAbs().maxCoeff() > c.fin_rate_limit * (1 + rate_tol) + rate_tol;
+    }
+    const bool pitch_bad = std::abs(r.x[kPitch]) > c.pitch_limit;
+    const bool depth_bad = r.x[kDepth] < c.depth_min || r.x[kDepth] > c.depth_max;
+    // the start at the surface (depth 0 with depth_min 0) is where the run
+    // begins, not a violation the controller could avoid
+    const bool start_on_bound = k == 0 && r.x[kDepth] == c.depth_min;
+    m.violations_fins += fins_bad;
+    m.violations_rate += rate_bad;
+    m.violations_pitch += pitch_bad;
+    m.violations_depth += depth_bad && !start_on_bound;
+    m.constraint_violations += fins_bad || rate_bad || pitch_bad || (depth_bad && !start_on_bound);
+  }
+  m.bow_rate_rms = rms(ss_bow_rate, n - 1);
+  m.stern_rate_rms = rms(ss_stern_rate, n - 1);
+
+  // observers
+  double ss_w = 0, ss_q = 0, ss_cw = 0, ss_cq = 0;
+  for (const LogRow& r : rows) {
+    ss_w += std::pow(r.x_hat[kHeaveVel] - r.x[kHeaveVel], 2);
+    ss_q += std::pow(r.x_hat[kPitchRate] - r.x[kPitchRate], 2);
+    ss_cw += std::pow(r.x_cmp[kHeaveVel] - r.x[kHeaveVel], 2);
+    ss_cq += std::pow(r.x_cmp[kPitchRate] - r.x[kPitchRate], 2);
+  }
+  m.observer_rmse_heave_vel = rms(ss_w, n);
+  m.observer_rmse_pitch_rate = rms(ss_q, n);
+  m.compare_rmse_heave_vel = rms(ss_cw, n);
+  m.compare_rmse_pitch_rate = rms(ss_cq, n);
+
+  // solver
+  std::vector<double> times, Z, M;
+  times.reserve(rows.size());
+  for (const LogRow& r : rows) {
+    times.push_back(r.solve_time_us);
+    Z.push_back(r.wave[0]);
+    M.push_back(r.wave[1]);
+    ++m.status_counts[solve_status_name(r.status)];
+    if (r.status != SolveStatus::kOptimal && r.status != SolveStatus::kUnconstrained) {
+      ++m.non_optimal_solves;
+    }
+  }
+  m.solve_time_us_median = quantile(times, 0.5);
+  m.solve_time_us_p99 = quantile(times, 0.99);
+  m.wave_heave_force_std = stddev(Z);
+  m.wave_pitch_moment_std = stddev(M);
+  return m;
+}
+
+}  // namespace auvdive

@@ -1,0 +1,256 @@
+#include "src/sim/run.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "src/report/plot.h"
+#include "src/sim/components.h"
+#include "src/sim/progress.h"
+
+namespace auvdive {
+
+namespace fs = std::filesystem;
+
+std::string log_csv_header() {
+  return "t,depth,pitch,heave_vel,pitch_rate,depth_est,pitch_est,heave_vel_est,pitch_rate_est,"
+         "depth_meas,pitch_meas,bow_cmd,stern_cmd,bow,stern,depth_ref,pitch_ref,"
+         "wave_heave_force,wave_pitch_moment,qp_iterations,qp_status,max_violation,"
+         "cmp_heave_vel_est,cmp_pitch_rate_est\n";
+}
+
+std::string log_csv_row(const LogRow& r) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
+                "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%s,%.6g,%.10g,%.10g\n",
+                r.t, r.x[kDepth], r.x[kPitch], r.x[kHeaveVel], r.x[kPitchRate], r.x_hat[kDepth],
+                r.x_hat[kPitch], r.x_hat[kHeaveVel], r.x_hat[kPitchRate], r.y[0], r.y[1],
+                r.u_cmd[kBow], r.u_cmd[kStern], r.fins[kBow], r.fins[kStern], r.ref[0], r.ref[1],
+                r.wave[0], r.wave[1], r.iterations, solve_status_name(r.status), r.max_violation,
+                r.x_cmp[kHeaveVel], r.x_cmp[kPitchRate]);
+  return buf;
+}
+
+nlohmann::json make_summary(const Scenario& s, const LoopResult& loop, const Metrics& m) {
+  using nlohmann::json;
+  // NaN has no JSON form: write null
+  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  const double simulated = loop.rows.empty() ? 0.0 : loop.rows.back().t;
+  json j;
+  j["status"] = loop.status;
+  j["scenario"] = s.name;
+  j["plant"] = s.plant.type;
+  j["controller"] = s.controller.type;
+  j["observer"] = s.observer.type;
+  j["seed"] = s.seed;
+  j["duration"] = s.duration;
+  j["simulated_time"] = simulated;
+  j["depth_iae"] = num(m.depth_iae);
+  j["depth_rmse"] = num(m.depth_rmse);
+  j["depth_rmse_settled"] = num(m.depth_rmse_settled);
+  j["pitch_rmse"] = num(m.pitch_rmse);
+  j["settling_time"] = num(m.settling_time);
+  j["depth_overshoot"] = num(m.depth_overshoot);
+  j["max_abs_pitch"] = num(m.max_abs_pitch);
+  j["max_abs_bow"] = num(m.max_abs_bow);
+  j["max_abs_stern"] = num(m.max_abs_stern);
+  j["max_abs_bow_rate"] = num(m.max_abs_bow_rate);
+  j["max_abs_stern_rate"] = num(m.max_abs_stern_rate);
+  j["bow_travel"] = num(m.bow_travel);
+  j["stern_travel"] = num(m.stern_travel);
+  j["bow_rate_rms"] = num(m.bow_rate_rms);
+  j["stern_rate_rms"] = num(m.stern_rate_rms);
+  j["constraint_violations"] = m.constraint_violations;
+  j["violations"] = {{"fins", m.violations_fins},
+                     {"rate", m.violations_rate},
+                     {"pitch", m.violations_pitch},
+                     {"depth", m.violations_depth}};
+  j["observer_rmse_heave_vel"] = num(m.observer_rmse_heave_vel);
+  j["observer_rmse_pitch_rate"] = num(m.observer_rmse_pitch_rate);
+  if (s.observer.compare) {
+    const std::string other = s.observer.type == "foso" ? "roso" : "foso";
+    j["observers"] = {
+        {s.observer.type,
+         {{"rmse_heave_vel", num(m.observer_rmse_heave_vel)},
+          {"rmse_pitch_rate", num(m.observer_rmse_pitch_rate)}}},
+        {other,
+         {{"rmse_heave_vel", num(m.compare_rmse_heave_vel)},
+          {"rmse_pitch_rate", num(m.compare_rmse_pitch_rate)}}}};
+  }
+  j["solve_time_us_median"] = num(m.solve_time_us_median);
+  j["solve_time_us_p99"] = num(m.solve_time_us_p99);
+  j["non_optimal_solves"] = m.non_optimal_solves;
+  j["qp_status_counts"] = m.status_counts;
+  j["wave_heave_force_std"] = num(m.wave_heave_force_std);
+  j["wave_pitch_moment_std"] = num(m.wave_pitch_moment_std);
+  j["wall_time_s"] = loop.wall_time_s;
+  j["realtime_factor"] = num(loop.wall_time_s > 0 ? simulated / loop.wall_time_s : NAN);
+  return j;
+}
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+std::vector<double> column(const std::vector<LogRow>& rows, double (*get)(const LogRow&)) {
+  std::vector<double> v;
+  v.reserve(rows.size());
+  for (const LogRow& r : rows) v.push_back(get(r));
+  return v;
+}
+
+}  // namespace
+
+bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const std::string& dir,
+                       std::string* error) {
+  using report::Figure;
+  using report::Panel;
+  using report::Series;
+  if (rows.empty()) return true;
+  const auto t = column(rows, [](const LogRow& r) { return r.t; });
+  const std::string title = s.name + " (" + s.controller.type + ", " + s.observer.type + ", " +
+                            s.plant.type + " plant)";
+  const double lim_deg = s.constraints.pitch_limit * kRadToDeg;
+
+  // depth and pitch against their references
+  Figure f1;
+  f1.title = title;
+  f1.panels.push_back(Panel{
+      "depth (down +)", "depth [m]",
+      {Series{"depth", t, column(rows, [](const LogRow& r) { return r.x[kDepth]; })},
+       Series{"reference", t, column(rows, [](const LogRow& r) { return r.ref[0]; }), -1, true}},
+      {s.constraints.depth_min, s.constraints.depth_max}});
+  f1.panels.push_back(Panel{
+      "pitch (nose-up +)", "pitch [deg]",
+      {Series{"pitch", t, column(rows, [](const LogRow& r) { return r.x[kPitch] * kRadToDeg; })},
+       Series{"reference", t,
+              column(rows, [](const LogRow& r) { return r.ref[1] * kRadToDeg; }), -1, true}},
+      {-lim_deg, lim_deg}});
+  if (!report::write_png(f1, dir + "/figures/depth_pitch.png", error)) return false;
+
+  // elevators: angles and rates
+  std::vector<double> bow_rate(rows.size(), 0.0), stern_rate(rows.size(), 0.0);
+  for (size_t k = 1; k < rows.size(); ++k) {
+    bow_rate[k] = (rows[k].fins[kBow] - rows[k - 1].fins[kBow]) / s.controller.period * kRadToDeg;
+    stern_rate[k] =
+        (rows[k].fins[kStern] - rows[k - 1].fins[kStern]) / s.controller.period * kRadToDeg;
+  }
+  const double bl = s.constraints.bow_limit * kRadToDeg, sl = s.constraints.stern_limit * kRadToDeg;
+  const double rl = s.constraints.fin_rate_limit * kRadToDeg;
+  Figure f2;
+  f2.title = title;
+  f2.panels.push_back(Panel{
+      "bow elevator", "angle [deg]",
+      {Series{"bow", t, column(rows, [](const LogRow& r) { return r.fins[kBow] * kRadToDeg; }), 0},
+       Series{"command", t,
+              column(rows, [](const LogRow& r) { return r.u_cmd[kBow] * kRadToDeg; }), 1, true}},
+      {-bl, bl}});
+  f2.panels.push_back(Panel{
+      "stern elevator", "angle [deg]",
+      {Series{"stern", t,
+              column(rows, [](const LogRow& r) { return r.fins[kStern] * kRadToDeg; }), 0},
+       Series{"command", t,
+              column(rows, [](const LogRow& r) { return r.u_cmd[kStern] * kRadToDeg; }), 1,
+              true}},
+      {-sl, sl}});
+  f2.panels.push_back(Panel{"elevator rates",
+                            "rate [deg/s]",
+                            {Series{"bow", t, bow_rate, 0}, Series{"stern", t, stern_rate, 2}},
+                            {-rl, rl}});
+  if (!report::write_png(f2, dir + "/figures/elevators.png", error)) return false;
+
+  // estimation, when an observer estimates
+  if (s.observer.type != "truth" || s.observer.compare) {
+    Figure f3;
+    f3.title = title + ": state estimation";
+    auto add = [&](const char* what, const char* unit, int idx) {
+      Panel p;
+      p.title = what;
+      p.ylabel = unit;
+      std::vector<double> truth, est, cmp;
+      for (const LogRow& r : rows) {
+        truth.push_back(r.x[idx]);
+        est.push_back(r.x_hat[idx]);
+        cmp.push_back(r.x_cmp[idx]);
+      }
+      p.series.push_back(Series{"true", t, truth, 0});
+      p.series.push_back(Series{s.observer.type, t, est, 1, true});
+      if (s.observer.compare) {
+        p.series.push_back(
+            Series{s.observer.type == "foso" ? "roso" : "foso", t, cmp, 2, true});
+      }
+      f3.panels.push_back(p);
+    };
+    add("heave velocity w (down +)", "w [m/s]", kHeaveVel);
+    add("pitch rate q (nose-up +)", "q [rad/s]", kPitchRate);
+    if (!report::write_png(f3, dir + "/figures/estimation.png", error)) return false;
+  }
+
+  // wave loads, when there are waves
+  if (s.waves.spectrum != "none") {
+    Figure f4;
+    f4.title = title + ": wave loads on the hull";
+    f4.panels.push_back(
+        Panel{"heave force (down +)", "Z [N]",
+              {Series{"Z_wave", t, column(rows, [](const LogRow& r) { return r.wave[0]; })}}});
+    f4.panels.push_back(
+        Panel{"pitch moment (nose-up +)", "M [N m]",
+              {Series{"M_wave", t, column(rows, [](const LogRow& r) { return r.wave[1]; })}}});
+    if (!report::write_png(f4, dir + "/figures/wave_loads.png", error)) return false;
+  }
+  return true;
+}
+
+RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
+  RunOutcome out;
+  std::shared_ptr<const ocean::WaveField> waves;
+  LoopParts parts = make_loop_parts(s, waves);
+
+  std::ofstream log;
+  if (!opt.out_dir.empty()) {
+    fs::create_directories(opt.out_dir);
+    std::ofstream(opt.out_dir + "/scenario.yaml") << scenario_to_yaml(s);
+    log.open(opt.out_dir + "/log.csv");
+    if (!log) throw std::runtime_error("cannot write " + opt.out_dir + "/log.csv");
+    log << log_csv_header();
+  }
+
+  ProgressBar bar(opt.progress_label, s.duration, opt.quiet);
+  LoopHooks hooks;
+  if (log.is_open()) hooks.on_row = [&](const LogRow& r) { log << log_csv_row(r); };
+  hooks.on_progress = [&](double t) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "t = %.1f / %.1f s", t, s.duration);
+    bar.update(t, buf);
+  };
+  out.loop = run_closed_loop(s, parts, hooks);
+  bar.finish(out.loop.ok ? "done" : "stopped");
+  if (log.is_open()) log.close();
+
+  out.ok = out.loop.ok;
+  out.status = out.loop.status;
+  out.metrics = compute_metrics(s, out.loop.rows);
+  out.summary = make_summary(s, out.loop, out.metrics);
+
+  if (!opt.out_dir.empty()) {
+    std::ofstream timing(opt.out_dir + "/timing.csv");
+    timing << "t,solve_time_us\n";
+    for (const LogRow& r : out.loop.rows) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.10g,%.3f\n", r.t, r.solve_time_us);
+      timing << buf;
+    }
+    if (opt.figures) {
+      std::string err;
+      if (!write_run_figures(s, out.loop.rows, opt.out_dir, &err)) {
+        out.summary["figures_error"] = err;
+      }
+    }
+    std::ofstream(opt.out_dir + "/summary.json") << out.summary.dump(2) << "\n";
+  }
+  return out;
+}
+
+}  // namespace auvdive
