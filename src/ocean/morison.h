@@ -14,7 +14,7 @@
 namespace auvdive::ocean {
 
 inline constexpr double kWaterDensity = 1025.0;  // sea water [kg/m^3]
-inline constexpr double kGravity = 9.81;          // [m/s^2]
+inline constexpr double kGravity = 9.81;         // [m/s^2]
 
 // The hull cut into strips, in the body frame.
 struct HullStrips {
@@ -55,7 +55,20 @@ struct HullLoad {
 };
 
 // Heave force and pitch moment from waves on the whole hull at time t.
+// Strip j sits at earth x = m.x + x_j cos(pitch), depth m.depth - x_j
+// sin(pitch), y = 0; the fluid velocity and acceleration are projected on
+// the body's z axis (sin(pitch), cos(pitch)) in (x, down) and the body's
+// velocity there is w - x_j q. Throws std::invalid_argument if the strip
+// arrays differ in length.
 HullLoad morison_hull_load(const WaveField& waves, const HullStrips& strips,
+                           const MorisonCoefficients& c, const HullMotion& m, double t);
+
+// The part of the Morison load the waves add: morison_hull_load in `waves`
+// minus the same motion in still water (that is, minus the still-water
+// cross-flow drag -1/2 rho Cd D w_b |w_b| on each strip). For plants whose
+// own model already damps the body's motion in still water (the paper's
+// g(x)), so that cross-flow drag is not counted twice. Zero in a calm sea.
+HullLoad morison_wave_load(const WaveField& waves, const HullStrips& strips,
                            const MorisonCoefficients& c, const HullMotion& m, double t);
 
 }  // namespace auvdive::ocean
