@@ -19,15 +19,15 @@
 
 namespace auvdive::ocean::kernels {
 
-inline constexpr int kLanes = 4;  // components per vector
+inline constexpr int kLanes = 8;  // components per vector
 
-typedef double Vd __attribute__((vector_size(32)));
-typedef std::int64_t Vi __attribute__((vector_size(32)));
+typedef double Vd __attribute__((vector_size(8 * kLanes)));
+typedef std::int64_t Vi __attribute__((vector_size(8 * kLanes)));
 
 #define AUVDIVE_KERNEL_INLINE inline __attribute__((always_inline))
 
 AUVDIVE_KERNEL_INLINE Vd splat(double v) {
-  return Vd{v, v, v, v};
+  return v - Vd{};
 }
 
 AUVDIVE_KERNEL_INLINE Vd load(const double* p) {
@@ -41,7 +41,8 @@ AUVDIVE_KERNEL_INLINE void store(double* p, Vd v) {
 }
 
 AUVDIVE_KERNEL_INLINE double hsum(Vd v) {
-  return (v[0] + v[1]) + (v[2] + v[3]);
+  static_assert(kLanes == 8);
+  return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]));
 }
 
 AUVDIVE_KERNEL_INLINE Vd vmin(Vd a, Vd b) {

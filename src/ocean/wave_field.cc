@@ -56,6 +56,10 @@ double* scratch(std::size_t n) {
   return buffer.data();
 }
 
+// The kernels may fuse multiplies and adds (FMA where the clone has it).
+#pragma GCC push_options
+#pragma GCC optimize("fp-contract=fast")
+
 // Arbitrary points: one complex exponential per component and point.
 AUVDIVE_OCEAN_CLONES
 void kinematics_at_points(const Components& c, double t, const double* x, const double* y,
@@ -102,19 +106,32 @@ void kinematics_along_line(const Components& c, double t, double x0, double y0, 
     store(ri + i, sn);
     store(rd + i, kernels::exp4(k * -sd));
   }
-  // Sum at each point, then rotate and decay every phasor to the next.
-  for (int p = 0; p < n; ++p) {
-    Sums sum;
-    const bool advance = p + 1 < n;
+  // Sum at each point, then rotate and decay every phasor to the next;
+  // two points per pass over the phasors.
+  int p = 0;
+  for (; p + 1 < n; p += 2) {
+    Sums sum0, sum1;
+    const bool advance = p + 2 < n;
     for (int i = 0; i < c.n; i += kLanes) {
-      const Vd a = load(qr + i), b = load(qi + i), d = load(dec + i);
-      sum.add(a, b, d, load(c.omega + i));
+      const Vd om = load(c.omega + i);
+      const Vd r = load(rr + i), s = load(ri + i), e = load(rd + i);
+      const Vd a0 = load(qr + i), b0 = load(qi + i), d0v = load(dec + i);
+      sum0.add(a0, b0, d0v, om);
+      const Vd a1 = a0 * r - b0 * s, b1 = a0 * s + b0 * r, d1 = d0v * e;
+      sum1.add(a1, b1, d1, om);
       if (advance) {
-        const Vd r = load(rr + i), s = load(ri + i);
-        store(qr + i, a * r - b * s);
-        store(qi + i, a * s + b * r);
-        store(dec + i, d * load(rd + i));
+        store(qr + i, a1 * r - b1 * s);
+        store(qi + i, a1 * s + b1 * r);
+        store(dec + i, d1 * e);
       }
+    }
+    out[p] = sum0.result(cos_heading);
+    out[p + 1] = sum1.result(cos_heading);
+  }
+  if (p < n) {
+    Sums sum;
+    for (int i = 0; i < c.n; i += kLanes) {
+      sum.add(load(qr + i), load(qi + i), load(dec + i), load(c.omega + i));
     }
     out[p] = sum.result(cos_heading);
   }
@@ -158,6 +175,8 @@ void elevation_on_grid(const Components& c, double t, double x0, double y0, doub
     }
   }
 }
+
+#pragma GCC pop_options
 
 // True if the n points lie equally spaced on a line (to 1e-9 m), with the
 // spacing in *sx, *sy, *sd.

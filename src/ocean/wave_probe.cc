@@ -19,6 +19,10 @@ using kernels::store;
 using kernels::Sums;
 using kernels::Vd;
 
+// The kernel may fuse multiplies and adds (FMA where the clone has it).
+#pragma GCC push_options
+#pragma GCC optimize("fp-contract=fast")
+
 // Sums every point and rotates its phasors one step on.
 AUVDIVE_OCEAN_CLONES
 void sum_and_rotate(int points, int n, const double* omega, const double* rot_re,
@@ -39,6 +43,8 @@ void sum_and_rotate(int points, int n, const double* omega, const double* rot_re
     out[p] = sum.result(cos_heading);
   }
 }
+
+#pragma GCC pop_options
 
 }  // namespace
 
