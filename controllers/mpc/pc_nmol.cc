@@ -1,0 +1,313 @@
+#include "controllers/mpc/pc_nmol.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace auvdive {
+namespace {
+
+// Rows of the unconstrained optimum may exceed their bound by this much
+// (relative to 1 + |gamma|) and still count as met: the active-set
+// backend's own feasibility tolerance.
+constexpr double kRowTolerance = 1e-9;
+// An output violation above this (m or rad) after an optimal QP means the
+// slack was used: the step is `soft`.
+constexpr double kSoftThreshold = 1e-6;
+// Quadratic weight of each output slack, relative to soft_penalty: the
+// quadratic term outweighs the linear one above a violation of 1e-4 (m or
+// rad). Any positive value keeps E positive definite without changing the
+// exactness of the linear penalty (which depends on soft_penalty only); a
+// large one keeps the output rows' normals apart from the shared slack
+// direction, which Hildreth's coordinate sweeps need to converge (with a
+// weight of the order of E's own entries every closed-loop QP hits the cap).
+constexpr double kSlackQuadraticPerPenalty = 1e4;
+
+}  // namespace
+
+HorizonSpec PcNmolConfig::horizon_spec() const {
+  HorizonSpec s;
+  s.horizon = horizon;
+  s.control_horizon = control_horizon;
+  s.output_weight = output_weight;
+  s.input_weight = input_weight;
+  s.actuator = actuator;
+  s.outputs = outputs;
+  s.period = period;
+  return s;
+}
+
+bool parse_qp_solver(const char* name, QpBackend* out) {
+  return parse_qp_backend(name, out);
+}
+
+PcNmolController::PcNmolController(PcNmolConfig config)
+    : cfg_(std::move(config)), spec_(cfg_.horizon_spec()) {
+  // Validate everything a step relies on.
+  validate_horizon(spec_);
+  const DiveModel& m = cfg_.model;
+  if (!m.A.allFinite() || !m.B.allFinite() || !m.C.allFinite() || !m.g_coef.allFinite()) {
+    throw std::invalid_argument("pc-nmol: the prediction model is not finite");
+  }
+  if (!(std::abs(m.Ts - cfg_.period) <= 1e-9 * cfg_.period)) {
+    throw std::invalid_argument("pc-nmol: the model's Ts (" + std::to_string(m.Ts) +
+                                " s) must equal the control period (" +
+                                std::to_string(cfg_.period) + " s)");
+  }
+  if (!std::isfinite(cfg_.soft_penalty) || !(cfg_.soft_penalty > 0.0)) {
+    throw std::invalid_argument("pc-nmol: soft_penalty must be finite and positive");
+  }
+  HildrethSettings hildreth;
+  hildreth.max_iterations = cfg_.hildreth_max_iterations;
+  hildreth.tolerance = cfg_.hildreth_tolerance;
+  if (hildreth.max_iterations < 1) {
+    throw std::invalid_argument("pc-nmol: hildreth_max_iterations must be at least 1");
+  }
+  if (!(hildreth.tolerance > 0.0) || !std::isfinite(hildreth.tolerance)) {
+    throw std::invalid_argument("pc-nmol: hildreth_tolerance must be positive");
+  }
+  solver_ = make_qp_solver(cfg_.qp_solver, hildreth);
+
+  // Size every buffer once.
+  const int Np = spec_.horizon, Nu = spec_.control_horizon;
+  num_moves_ = 2 * Nu;
+  num_vars_ = num_moves_ + 2;
+  num_input_rows_ = num_input_rows(spec_);
+  const int max_rows = num_input_rows_ + 4 * Np + 2;
+  pred_.resize(Np, Nu);
+  free_.setZero(2 * Np);
+  y_ref_.setZero(2 * Np);
+  y_min_.resize(2 * Np);
+  y_max_.resize(2 * Np);
+  stack_output_bounds(spec_, y_min_, y_max_);
+  E_.setZero(num_vars_, num_vars_);
+  F_.setZero(num_vars_);
+  chol_.setZero(num_moves_, num_moves_);
+  M_.setZero(max_rows, num_vars_);
+  gamma_.setZero(max_rows);
+  eta_.setZero(num_moves_);
+  row_values_.setZero(max_rows);
+  plan_.setZero(num_moves_);
+  qp_result_.x.setZero(num_vars_);
+  qp_result_.multipliers.setZero(max_rows);
+
+  // The parts that never change: deflection and rate rows, slack cost.
+  input_constraint_matrix(spec_, M_.block(0, 0, num_input_rows_, num_moves_));
+  slack_weight_ = kSlackQuadraticPerPenalty * cfg_.soft_penalty;
+  for (int c = 0; c < 2; ++c) {
+    E_(num_moves_ + c, num_moves_ + c) = slack_weight_;
+    F_[num_moves_ + c] = cfg_.soft_penalty;
+  }
+  reset();
+}
+
+void PcNmolController::reset() {
+  have_previous_ = false;
+  qp_solved_previous_ = false;
+  previous_rows_ = 0;
+  plan_valid_ = false;
+  qp_solved_ = false;
+  plan_.setZero();
+  rows_ = 0;
+}
+
+QpProblem PcNmolController::last_qp() const {
+  return QpProblem{E_, F_, M_.topRows(rows_), gamma_.head(rows_)};
+}
+
+QpProblem PcNmolController::last_hard_qp() const {
+  const int rows = std::max(0, rows_ - 2);
+  return QpProblem{E_.topLeftCorner(num_moves_, num_moves_), F_.head(num_moves_),
+                   M_.topLeftCorner(rows, num_moves_), gamma_.head(rows)};
+}
+
+void PcNmolController::build_output_rows() {
+  const Eigen::MatrixXd& Theta = pred_.Theta;
+  const int nm = num_moves_, n = num_vars_;
+  const Eigen::Index stride = Theta.rows();  // column-major: Theta(k, j) = data[k + j stride]
+  // A row of Theta counts as zero when it is negligible next to the whole
+  // matrix (no row is ever divided by, but Hildreth skips such rows too).
+  const double zero_row = 1e-24 * std::max(Theta.squaredNorm(), 1e-300);
+
+  int r = num_input_rows_;
+  for (int k = 0; k < spec_.num_outputs(); ++k) {
+    const int channel = k % 2;  // 0 depth, 1 pitch
+    const double* theta = Theta.data() + k;
+    double norm2 = 0.0;
+    for (int j = 0; j < nm; ++j) norm2 += theta[j * stride] * theta[j * stride];
+    const bool zero = norm2 <= zero_row;
+    const double upper = y_max_[k] - free_[k];  // Theta_k dU <= upper
+    const double lower = free_[k] - y_min_[k];  // -Theta_k dU <= lower
+    for (int side = 0; side < 2; ++side) {
+      const double bound = side == 0 ? upper : lower;
+      if (zero && bound >= 0.0) continue;  // always met: drop
+      const double sign = zero ? 0.0 : (side == 0 ? 1.0 : -1.0);
+      double* row = M_.data() + static_cast<Eigen::Index>(r) * n;  // row-major
+      for (int j = 0; j < nm; ++j) row[j] = sign * theta[j * stride];
+      row[nm + channel] = -1.0;
+      row[nm + 1 - channel] = 0.0;
+      gamma_[r] = bound;
+      ++r;
+    }
+  }
+  // The slack rows -s_c <= 0 close the list.
+  for (int c = 0; c < 2; ++c) {
+    M_.row(r).setZero();
+    M_(r, nm + c) = -1.0;
+    gamma_[r] = 0.0;
+    ++r;
+  }
+  rows_ = r;
+}
+
+void PcNmolController::plan_violations(const Eigen::Ref<const Eigen::VectorXd>& dU,
+                                       double* input_violation, double* output_violation) {
+  // Row values of the dU part (the slack columns left out), in one product.
+  const int rows = rows_ - 2;
+  row_values_.head(rows).noalias() = M_.topLeftCorner(rows, num_moves_) * dU;
+  row_values_.head(rows) -= gamma_.head(rows);
+  *input_violation = std::max(0.0, row_values_.head(num_input_rows_).maxCoeff());
+  *output_violation =
+      rows > num_input_rows_
+          ? std::max(0.0, row_values_.segment(num_input_rows_, rows - num_input_rows_).maxCoeff())
+          : 0.0;
+}
+
+ControlOutput PcNmolController::fallback(const ControlInput& in) {
+  ControlOutput out;
+  out.status = SolveStatus::kFallback;
+  if (!in.u_prev.allFinite()) {
+    out.u.setZero();
+  } else {
+    Vector2 target = in.u_prev;
+    if (plan_valid_ && spec_.control_horizon >= 2) target += plan_.segment<2>(2);
+    out.u = safe_input(spec_, in.u_prev, target);
+  }
+  plan_valid_ = false;
+  qp_solved_ = false;
+  return out;
+}
+
+ControlOutput PcNmolController::step(const ControlInput& in) {
+  if (in.reference == nullptr) throw std::invalid_argument("pc-nmol: step without a reference");
+  qp_solved_ = false;
+  if (!in.x_hat.allFinite() || !in.u_prev.allFinite()) return fallback(in);
+  // The previous sample's multipliers serve as a warm start only if that
+  // sample solved a QP (and, checked below, had the same rows).
+  const bool previous_qp = qp_solved_previous_;
+  const int previous_rows = previous_rows_;
+  qp_solved_previous_ = false;
+  const DiveModel& model = cfg_.model;
+  const Vector2& u_prev = in.u_prev;
+
+  // 1. Linearize: the paper's Jacobian at the previous sample's estimate,
+  //    the other forms about the current one.
+  const bool use_previous = cfg_.linearization == Linearization::kPaper && have_previous_;
+  const Vector4 x_lin = use_previous ? x_previous_ : in.x_hat;
+  x_previous_ = in.x_hat;
+  have_previous_ = true;
+  const AffineStep lin = model.linearize(x_lin, cfg_.linearization);
+
+  // 2. Condense the prediction; free response and reference preview.
+  condense_prediction(lin, model.B, model.C, &pred_);
+  auvdive::free_response(pred_, in.x_hat, u_prev, free_);
+  stack_reference(spec_, *in.reference, in.t, y_ref_);
+  if (!y_ref_.allFinite() || !free_.allFinite()) return fallback(in);
+
+  // Hard bounds that no plan can meet: a rate-limited move toward the limits.
+  if (!input_bounds_feasible(spec_, u_prev)) {
+    ControlOutput out;
+    out.status = SolveStatus::kInfeasible;
+    out.u = safe_input(spec_, u_prev, u_prev);
+    const Vector2 limit = spec_.actuator.deflection_limit();
+    out.max_violation = std::max(0.0, (u_prev.cwiseAbs() - limit).maxCoeff() - spec_.move_limit());
+    plan_valid_ = false;
+    return out;
+  }
+
+  // 3. Cost of Eq. 21: E = 2 (q Theta'Theta + r I), F = 2 q Theta' (free - ref).
+  const Eigen::MatrixXd& Theta = pred_.Theta;
+  const double q = spec_.output_weight, r = spec_.input_weight;
+  free_ -= y_ref_;  // tracking error of the free response (restored below)
+  for (int a = 0; a < num_moves_; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      const double e = 2.0 * q * Theta.col(a).dot(Theta.col(b)) + (a == b ? 2.0 * r : 0.0);
+      E_(a, b) = e;
+      E_(b, a) = e;
+    }
+    F_[a] = 2.0 * q * Theta.col(a).dot(free_);
+  }
+  free_ += y_ref_;
+
+  // 4. Constraint rows: deflection and rate bounds, then output bounds.
+  input_constraint_bounds(spec_, u_prev, gamma_.head(num_input_rows_));
+  build_output_rows();
+
+  // 5. The unconstrained optimum eta = -E^-1 F, if it meets every bound.
+  chol_ = E_.topLeftCorner(num_moves_, num_moves_);
+  cholesky_in_place(chol_);               // positive definite: input_weight > 0
+  for (int j = 0; j < num_moves_; ++j) {  // L y = -F
+    double s = -F_[j];
+    for (int k = 0; k < j; ++k) s -= chol_(j, k) * eta_[k];
+    eta_[j] = s / chol_(j, j);
+  }
+  for (int j = num_moves_ - 1; j >= 0; --j) {  // L' eta = y
+    double s = eta_[j];
+    for (int k = j + 1; k < num_moves_; ++k) s -= chol_(k, j) * eta_[k];
+    eta_[j] = s / chol_(j, j);
+  }
+  double input_violation = 0.0, output_violation = 0.0;
+  plan_violations(eta_, &input_violation, &output_violation);
+  bool unconstrained_ok = true;
+  for (int row = 0; row < rows_ - 2 && unconstrained_ok; ++row) {
+    unconstrained_ok = row_values_[row] <= kRowTolerance * (1.0 + std::abs(gamma_[row]));
+  }
+
+  ControlOutput out;
+  if (unconstrained_ok) {
+    plan_ = eta_;
+    out.status = SolveStatus::kUnconstrained;
+  } else {
+    // 6. One QP with soft output bounds, warm-started (Hildreth) from the
+    //    previous sample's multipliers when that sample had the same rows.
+    QpProblem qp = last_qp();
+    if (cfg_.hildreth_warm_start && previous_qp && previous_rows == rows_) {
+      dual_start_ = qp_result_.multipliers;
+      qp.dual_start = &dual_start_;
+    }
+    solver_->solve(qp, &qp_result_);
+    qp_solved_ = true;
+    plan_ = qp_result_.x.head(num_moves_);
+    out.iterations = qp_result_.iterations;
+    plan_violations(plan_, &input_violation, &output_violation);
+    switch (qp_result_.status) {
+      case QpStatus::kOptimal:
+        if (output_violation > kSoftThreshold) {
+          out.status = SolveStatus::kSoft;
+          out.max_violation = output_violation;
+        } else {
+          out.status = SolveStatus::kOptimal;
+          out.max_violation = std::max(input_violation, output_violation);
+        }
+        break;
+      case QpStatus::kApproximate:
+        out.status = SolveStatus::kApproximate;
+        out.max_violation = std::max(input_violation, output_violation);
+        break;
+      case QpStatus::kInfeasible:
+        out.status = SolveStatus::kInfeasible;
+        out.max_violation = std::max(input_violation, output_violation);
+        break;
+    }
+  }
+  plan_valid_ = true;
+  qp_solved_previous_ = qp_solved_;
+  previous_rows_ = rows_;
+
+  // 7. Apply the first move, inside the deflection and rate limits.
+  out.u = safe_input(spec_, u_prev, u_prev + plan_.head<2>());
+  return out;
+}
+
+}  // namespace auvdive

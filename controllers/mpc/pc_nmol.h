@@ -1,0 +1,150 @@
+// PC-NMOL: predictive control by online linearization of the nonlinear
+// model (paper Sec. 2.2, Eq. 13-25). Each sample:
+//
+//   1. linearize the diving model about an estimate (Linearization),
+//   2. condense the Np-step prediction Y = Psi x + Gamma u(k-1) + offset
+//      + Theta dU (controllers/mpc/prediction.h),
+//   3. build the cost 1/2 dU' E dU + F' dU of Eq. 21 and the bounds of
+//      Eq. 17-19 (controllers/mpc/horizon.h),
+//   4. take the unconstrained optimum -E^-1 F if it meets every bound,
+//      otherwise solve one QP with the chosen backend,
+//   5. apply the first move, u(k) = u(k-1) + du(k).
+//
+// The QP. Deflection and rate bounds are hard. Output bounds (depth in
+// [depth_min, depth_max], |pitch| <= pitch_limit over the Np steps) are soft:
+// one slack per output channel, s = [s_depth, s_pitch] >= 0, enters every
+// output row of its channel, and costs soft_penalty * (s_depth + s_pitch)
+// plus a small quadratic term that keeps E positive definite. The linear
+// (exact) penalty makes s = 0 the solution whenever the hard problem is
+// feasible and soft_penalty exceeds the sum of the hard problem's output
+// multipliers of each channel (tests/mpc/pc_nmol_test.cc checks this on
+// the paper's closed loop). Variables [dU (2 Nu); s_depth; s_pitch]; rows
+// in the order
+//
+//   8 Nu deflection and rate rows      (horizon.h order; slack coefficient 0)
+//   output rows                        +-Theta_r dU - s_c <= bound - free_r
+//   2 slack rows                       -s_c <= 0
+//
+// Because CB = 0 the first step's output rows have Theta_r = 0: such a row
+// is dropped when its bound holds; when it does not, it is kept (only its
+// slack can meet it), which makes the hard problem infeasible and the soft
+// one `soft`. Nothing divides by a zero row.
+//
+// Status of a step (ControlOutput): kUnconstrained (no QP), kOptimal (QP,
+// no slack), kSoft (QP, output bounds relaxed; max_violation is the largest
+// output violation of the plan, in m or rad), kApproximate (Hildreth hit
+// its cap; max_violation is the largest violation of any bound),
+// kInfeasible (the deflection and rate bounds contradict each other: a
+// rate-limited move toward the limits is applied), kFallback (non-finite
+// estimate, input or reference: the previous plan's next move is applied).
+// The applied input is always inside the deflection limits and one move of
+// u(k-1) away (clamped, a no-op for exact solutions).
+#pragma once
+
+#include <memory>
+
+#include "controllers/interfaces.h"
+#include "controllers/mpc/horizon.h"
+#include "controllers/mpc/prediction.h"
+#include "controllers/mpc/qp.h"
+
+namespace auvdive {
+
+struct PcNmolConfig {
+  DiveModel model;             // prediction model (Ts must equal period)
+  int horizon = 30;            // Np
+  int control_horizon = 2;     // Nu
+  double output_weight = 1.0;  // Q = output_weight * I
+  double input_weight = 10.0;  // R = input_weight * I (on the moves)
+  QpBackend qp_solver = QpBackend::kActiveSet;
+  // paper: A + dg/dx at the previous sample's estimate, no offset (as
+  // printed); taylor and quasi-lpv: about the current estimate.
+  Linearization linearization = Linearization::kPaper;
+  int hildreth_max_iterations = 200;
+  double hildreth_tolerance = 1e-8;
+  // Start Hildreth from the previous sample's multipliers (when that sample
+  // solved a QP with the same rows) instead of from zero.
+  bool hildreth_warm_start = true;
+  double soft_penalty = 1e4;  // exact penalty per unit of output slack
+  ActuatorLimits actuator;
+  OutputLimits outputs;
+  double period = 0.1;  // Ts [s]
+
+  // The horizon part of the settings (shared with other predictive controllers).
+  HorizonSpec horizon_spec() const;
+};
+
+// Parses "active-set" and "hildreth" (the scenario's controller.qp_solver);
+// returns false on anything else.
+bool parse_qp_solver(const char* name, QpBackend* out);
+
+class PcNmolController final : public Controller {
+ public:
+  // Throws std::invalid_argument naming the field of a bad configuration.
+  explicit PcNmolController(PcNmolConfig config);
+  std::string name() const override { return "pc-nmol"; }
+  void reset() override;
+  // Throws std::invalid_argument only if in.reference is null.
+  ControlOutput step(const ControlInput& in) override;
+
+  const PcNmolConfig& config() const { return cfg_; }
+
+  // What the last step built (valid until the next step or reset).
+  // The condensed prediction about the linearization point.
+  const CondensedPrediction& prediction() const { return pred_; }
+  // The free response Psi x + Gamma u(k-1) + offset and the stacked reference.
+  const Eigen::VectorXd& free_response() const { return free_; }
+  const Eigen::VectorXd& stacked_reference() const { return y_ref_; }
+  // The soft QP (variables [dU; s_depth; s_pitch]) as laid out above.
+  QpProblem last_qp() const;
+  // The paper's hard QP of the same step: dU only, the slack rows and
+  // columns removed (zero rows whose bound fails are kept).
+  QpProblem last_hard_qp() const;
+  // Whether the last step needed the QP (false: unconstrained, infeasible or fallback).
+  bool last_step_solved_qp() const { return qp_solved_; }
+  // The plan dU of the last step (2 Nu).
+  const Eigen::VectorXd& plan() const { return plan_; }
+  // Index of the first output row, number of rows, of the last QP.
+  int first_output_row() const { return num_input_rows_; }
+  int num_rows() const { return rows_; }
+
+ private:
+  // Fills the output rows from Theta and the free response, then the slack rows.
+  void build_output_rows();
+  // Largest violation of the plan dU: of the hard rows and of the output rows.
+  // (Leaves M dU - gamma of the hard rows in row_values_.)
+  void plan_violations(const Eigen::Ref<const Eigen::VectorXd>& dU, double* input_violation,
+                       double* output_violation);
+  ControlOutput fallback(const ControlInput& in);
+
+  PcNmolConfig cfg_;
+  HorizonSpec spec_;
+  std::unique_ptr<QpSolver> solver_;
+  int num_moves_ = 0;       // 2 Nu
+  int num_vars_ = 0;        // 2 Nu + 2
+  int num_input_rows_ = 0;  // 8 Nu
+  double slack_weight_ = 0.0;
+
+  // Per-step buffers, sized once in the constructor.
+  CondensedPrediction pred_;
+  Eigen::VectorXd free_, y_ref_, y_min_, y_max_;
+  Eigen::MatrixXd E_;           // (2 Nu + 2)^2, the dU block is 2 (Q Theta'Theta + R)
+  Eigen::VectorXd F_;           // 2 Nu + 2
+  Eigen::MatrixXd chol_;        // factor of the dU block, for the unconstrained optimum
+  RowMatrixXd M_;               // rows at capacity, num_vars_ columns
+  Eigen::VectorXd gamma_;       // capacity
+  Eigen::VectorXd eta_;         // unconstrained optimum
+  Eigen::VectorXd row_values_;  // M dU - gamma of the hard rows (capacity)
+  Eigen::VectorXd plan_;        // dU of the last step
+  QpResult qp_result_;
+  int rows_ = 0;  // rows of the last QP
+  bool qp_solved_ = false;
+  bool plan_valid_ = false;
+  bool have_previous_ = false;
+  bool qp_solved_previous_ = false;
+  int previous_rows_ = 0;
+  Eigen::VectorXd dual_start_;
+  Vector4 x_previous_ = Vector4::Zero();
+};
+
+}  // namespace auvdive

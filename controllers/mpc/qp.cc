@@ -1,0 +1,120 @@
+#include "controllers/mpc/qp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "controllers/mpc/active_set.h"
+#include "controllers/mpc/hildreth.h"
+
+namespace auvdive {
+
+const char* qp_status_name(QpStatus s) {
+  switch (s) {
+    case QpStatus::kOptimal:
+      return "optimal";
+    case QpStatus::kApproximate:
+      return "approximate";
+    case QpStatus::kInfeasible:
+      return "infeasible";
+  }
+  return "?";
+}
+
+bool parse_qp_backend(const char* name, QpBackend* out) {
+  if (name == nullptr) return false;
+  if (std::strcmp(name, "active-set") == 0) {
+    *out = QpBackend::kActiveSet;
+  } else if (std::strcmp(name, "hildreth") == 0) {
+    *out = QpBackend::kHildreth;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+const char* qp_backend_name(QpBackend backend) {
+  switch (backend) {
+    case QpBackend::kActiveSet:
+      return "active-set";
+    case QpBackend::kHildreth:
+      return "hildreth";
+  }
+  return "?";
+}
+
+std::unique_ptr<QpSolver> make_qp_solver(QpBackend backend, const HildrethSettings& hildreth,
+                                         const ActiveSetSettings& active_set) {
+  switch (backend) {
+    case QpBackend::kActiveSet:
+      return std::make_unique<ActiveSetSolver>(active_set);
+    case QpBackend::kHildreth:
+      return std::make_unique<HildrethSolver>(hildreth);
+  }
+  throw std::invalid_argument("make_qp_solver: unknown backend");
+}
+
+KktResiduals kkt_residuals(const QpProblem& p, const QpResult& r) {
+  KktResiduals k;
+  const Eigen::Index n = p.E.rows(), m = p.M.rows();
+  if (r.x.size() != n || r.multipliers.size() != m) {
+    throw std::invalid_argument("kkt_residuals: result sizes do not match the problem");
+  }
+  // Stationarity: E x + F + M' lambda = 0.
+  const Eigen::VectorXd grad = p.E * r.x + p.F + p.M.transpose() * r.multipliers;
+  k.stationarity = n > 0 ? grad.cwiseAbs().maxCoeff() : 0.0;
+  // Primal feasibility, dual feasibility and complementarity, row by row.
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double slack = p.gamma[i] - p.M.row(i).dot(r.x);
+    k.primal = std::max(k.primal, -slack);
+    k.dual = std::max(k.dual, -r.multipliers[i]);
+    k.complementarity = std::max(k.complementarity, std::abs(r.multipliers[i] * slack));
+  }
+  return k;
+}
+
+bool cholesky_in_place(Eigen::Ref<Eigen::MatrixXd> A) {
+  const Eigen::Index n = A.rows();
+  // Column by column (the classic left-looking form); n is small here.
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double d = A(j, j);
+    for (Eigen::Index k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    const double ljj = std::sqrt(d);
+    A(j, j) = ljj;
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double s = A(i, j);
+      for (Eigen::Index k = 0; k < j; ++k) s -= A(i, k) * A(j, k);
+      A(i, j) = s / ljj;
+    }
+  }
+  return true;
+}
+
+double max_constraint_violation(const QpProblem& p, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  double worst = 0.0;
+  const int n = static_cast<int>(p.M.cols());
+  for (Eigen::Index i = 0; i < p.M.rows(); ++i) {
+    worst = std::max(worst, dot_n(p.M.row(i).data(), x.data(), n) - p.gamma[i]);
+  }
+  return worst;
+}
+
+void check_qp_problem(const QpProblem& p) {
+  const Eigen::Index n = p.E.rows();
+  if (p.E.cols() != n || p.F.size() != n || p.M.cols() != n || p.gamma.size() != p.M.rows()) {
+    throw std::invalid_argument("QP: inconsistent sizes (E " + std::to_string(p.E.rows()) + "x" +
+                                std::to_string(p.E.cols()) + ", F " + std::to_string(p.F.size()) +
+                                ", M " + std::to_string(p.M.rows()) + "x" +
+                                std::to_string(p.M.cols()) + ", gamma " +
+                                std::to_string(p.gamma.size()) + ")");
+  }
+  if (n == 0) throw std::invalid_argument("QP: no variables");
+  if (!p.E.allFinite() || !p.F.allFinite() || !p.M.allFinite() || !p.gamma.allFinite()) {
+    throw std::invalid_argument("QP: the problem data are not finite");
+  }
+}
+
+}  // namespace auvdive
