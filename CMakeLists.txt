@@ -18,6 +18,10 @@ option(AUVDIVE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(AUVDIVE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
+# GCC 12 reports false -Wrestrict positives inside std::string concatenation.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 if(AUVDIVE_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -74,7 +78,7 @@ target_link_libraries(auvdive_controllers INTERFACE
 auvdive_area(model src/model auvdive_dive_model)
 auvdive_area(ocean src/ocean Eigen3::Eigen)
 auvdive_area(report src/report PkgConfig::PLPLOT)
-auvdive_area(physics src/physics auvdive_ocean auvdive_dive_model mujoco::mujoco Threads::Threads)
+auvdive_area(physics src/physics auvdive_model auvdive_ocean auvdive_dive_model mujoco::mujoco Threads::Threads)
 auvdive_area(sim src/sim auvdive_model auvdive_ocean auvdive_physics auvdive_controllers
   auvdive_report yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 auvdive_area(render src/render auvdive_sim auvdive_physics auvdive_ocean mujoco::mujoco

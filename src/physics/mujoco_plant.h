@@ -1,0 +1,109 @@
+// The MJCF vehicle as the closed loop's plant: MuJoCo stepping with the
+// hydrodynamics of src/physics, elevator servos that slew-limit the held
+// command (the physics enforces what the controller assumes), and a
+// thruster whose surge-speed loop holds the vehicle's speed.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "controllers/interfaces.h"
+#include "src/model/plant.h"
+#include "src/ocean/wave_field.h"
+#include "src/physics/frames.h"
+#include "src/physics/hydrodynamics.h"
+#include "src/physics/passive_dispatch.h"
+#include "src/physics/vehicle_params.h"
+
+namespace auvdive::physics {
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+// Loads an MJCF file. Throws std::invalid_argument naming the file and
+// MuJoCo's message when it does not load.
+ModelPtr load_mjcf(const std::string& path);
+
+// The hull's SNAME pose from an mjData and back (the frame conversion of
+// src/physics/frames.h applied at the model's joint addresses).
+SnamePose read_pose(const VehicleParams& p, const mjData* d);
+void write_pose(const VehicleParams& p, const SnamePose& pose, mjData* d);
+
+struct MujocoPlantConfig {
+  std::string model_path;
+  double speed = 1.832;                 // surge speed the thruster holds [m/s]
+  double timestep = 0.001;              // MuJoCo step [s]; <= 0 keeps the MJCF's
+  std::string integrator = "implicit";  // euler | rk4 | implicit; "" keeps the MJCF's
+  double wave_update_period = 0.02;     // [s]; 0 = exact kinematics every evaluation
+  ActuatorLimits limits;                // servo deflection and slew limits
+  VehiclePerturbation perturb;
+  std::shared_ptr<const ocean::WaveField> waves;  // null: calm water
+  bool hydrodynamics = true;                      // false: MuJoCo alone (gravity, servos, thrust)
+};
+
+class MujocoPlant final : public Plant {
+ public:
+  // Loads, perturbs and registers the vehicle. Throws std::invalid_argument
+  // (naming the file) on a model that does not load or lacks a required
+  // custom numeric, joint, body or actuator, and on a bad integrator name.
+  explicit MujocoPlant(const MujocoPlantConfig& config);
+  ~MujocoPlant() override;
+  MujocoPlant(const MujocoPlant&) = delete;
+  MujocoPlant& operator=(const MujocoPlant&) = delete;
+
+  std::string name() const override { return "mujoco"; }
+  void reset(const Vector4& x0) override;
+  bool advance(const Vector2& u_cmd, double period) override;
+  double time() const override { return data_->time; }
+  Vector4 state() const override { return pose().state(); }
+  Vector2 fins() const override;
+  Vector2 wave_load() const override;
+  std::string failure() const override { return failure_; }
+
+  // Called after every mj_step (e.g. to record the trajectory).
+  void set_step_callback(std::function<void(const mjModel*, const mjData*)> cb) {
+    step_callback_ = std::move(cb);
+  }
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  const VehicleParams& params() const { return hydro_->params(); }
+  const Hydrodynamics& hydrodynamics() const { return *hydro_; }
+
+  // The full SNAME pose (with surge speed and earth x).
+  SnamePose pose() const { return read_pose(params(), data_.get()); }
+  // Places the vehicle at a pose with the elevators at `fins` (servos
+  // there too) and recomputes the derived quantities; time is kept.
+  void set_pose(const SnamePose& pose, const Vector2& fins = Vector2::Zero());
+  // The thrust the speed loop commands now [N].
+  double thrust() const { return thrust_; }
+  double speed_reference() const { return speed_; }
+  void set_speed_reference(double u) { speed_ = u; }
+  // One MuJoCo step with the command held; false on a physics failure.
+  bool step(const Vector2& u_cmd);
+
+ private:
+  void check_health();
+  double trim_thrust(const SnamePose& pose) const;
+
+  MujocoPlantConfig config_;
+  ModelPtr model_;
+  DataPtr data_;
+  std::unique_ptr<Hydrodynamics> hydro_;
+  std::unique_ptr<PassiveRegistration> registration_;
+  std::function<void(const mjModel*, const mjData*)> step_callback_;
+  double speed_;
+  Vector2 servo_ref_ = Vector2::Zero();  // slew-limited servo references
+  double thrust_ff_ = 0, thrust_integral_ = 0, thrust_ = 0;
+  std::string failure_;
+};
+
+}  // namespace auvdive::physics

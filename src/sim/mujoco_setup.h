@@ -1,0 +1,26 @@
+// The MuJoCo plant of a scenario: plant.model (resolved against the
+// scenario's directory), plant.timestep, plant.integrator,
+// plant.wave_update_period, vehicle.speed, the constraints' elevator limits
+// and slew rate (enforced by the servos), and perturb.* applied to the
+// loaded model. The sensors are the loop's, not the plant's.
+#pragma once
+
+#include <memory>
+
+#include "src/model/plant.h"
+#include "src/ocean/wave_field.h"
+#include "src/physics/mujoco_plant.h"
+#include "src/sim/scenario.h"
+
+namespace auvdive {
+
+// The plant configuration a scenario asks for (waves as given; null = calm).
+physics::MujocoPlantConfig mujoco_plant_config(const Scenario& s,
+                                               std::shared_ptr<const ocean::WaveField> waves);
+
+// Builds the plant. Throws std::invalid_argument with a message naming the
+// MJCF file when it does not load or lacks a required custom numeric.
+std::unique_ptr<Plant> make_mujoco_plant(const Scenario& s,
+                                         std::shared_ptr<const ocean::WaveField> waves);
+
+}  // namespace auvdive
