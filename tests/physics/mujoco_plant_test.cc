@@ -1,0 +1,200 @@
+// The MuJoCo vehicle as a plant: trim, terminal heave velocity against the
+// drag formula, the servos' slew limit, failures and bad models, and
+// determinism across threads.
+#include "src/physics/mujoco_plant.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+#include <vector>
+
+namespace auvdive::physics {
+namespace {
+
+const std::string kModel = std::string(AUVDIVE_SOURCE_DIR) + "/models/dolphin_mk2.xml";
+
+MujocoPlantConfig config(double speed = 1.832) {
+  MujocoPlantConfig c;
+  c.model_path = kModel;
+  c.speed = speed;
+  return c;
+}
+
+TEST(MujocoPlant, TrimmedVehicleAtRestHoldsItsDepth) {
+  MujocoPlant plant(config(0.0));
+  plant.reset(Vector4(0, 0, 3.5, 0));
+  double max_drift = 0, max_pitch = 0;
+  for (int k = 0; k < 600; ++k) {
+    ASSERT_TRUE(plant.advance(Vector2::Zero(), 0.1)) << plant.failure();
+    max_drift = std::max(max_drift, std::abs(plant.state()[kDepth] - 3.5));
+    max_pitch = std::max(max_pitch, std::abs(plant.state()[kPitch]));
+  }
+  EXPECT_NEAR(plant.time(), 60.0, 1e-9);
+  EXPECT_LT(max_drift, 0.01);
+  EXPECT_LT(max_pitch, 0.002);
+}
+
+TEST(MujocoPlant, TrimmedVehicleAtSpeedHoldsItsDepth) {
+  MujocoPlant plant(config());
+  plant.reset(Vector4(0, 0, 3.5, 0));
+  double max_drift = 0;
+  for (int k = 0; k < 600; ++k) {
+    ASSERT_TRUE(plant.advance(Vector2::Zero(), 0.1)) << plant.failure();
+    max_drift = std::max(max_drift, std::abs(plant.state()[kDepth] - 3.5));
+  }
+  EXPECT_LT(max_drift, 0.02);
+  EXPECT_NEAR(plant.pose().u, 1.832, 1e-3);  // the speed loop holds the surge speed
+}
+
+TEST(MujocoPlant, TerminalHeaveVelocityMatchesTheDragFormula) {
+  // 2 % heavier than neutral, at rest, deep: it sinks at the velocity where
+  // cross-flow drag of the strips and the broadside flat-plate drag of the
+  // fins (CD = CD0 + 2 at 90 deg) balance the excess weight.
+  MujocoPlantConfig c = config(0.0);
+  c.perturb.mass = 1.02;
+  MujocoPlant plant(c);
+  plant.reset(Vector4(0, 0, 30.0, 0));
+  for (int k = 0; k < 400; ++k) ASSERT_TRUE(plant.advance(Vector2::Zero(), 0.1));
+  const VehicleParams& p = plant.params();
+  double total_mass = 0;
+  for (int b = 1; b < plant.model()->nbody; ++b) total_mass += plant.model()->body_mass[b];
+  const double excess = total_mass * p.gravity - total_mass / 1.02 * p.gravity;
+  double drag_area = 0;  // sum of Cd * reference area
+  for (std::size_t i = 0; i < p.strip_x.size(); ++i) {
+    drag_area += p.cross_flow_cd * p.strip_diameter[i] * p.strip_length[i];
+  }
+  for (const FinParams& f : p.fins) drag_area += (f.cd0 + 2.0) * f.area;
+  const double w_terminal = std::sqrt(excess / (0.5 * p.water_density * drag_area));
+  EXPECT_NEAR(plant.state()[kHeaveVel], w_terminal, 0.02 * w_terminal);
+  // The drag's centre is not the centre of buoyancy (blunt nose, fine
+  // tail), so it settles at a small pitch that the weak hydrostatic
+  // stiffness (BG ~ 4 cm) allows; the cross-flow then drops by cos(pitch).
+  EXPECT_LT(std::abs(plant.state()[kPitch]), 0.15);
+}
+
+TEST(MujocoPlant, ServosSlewAtTheRateLimitAndStopAtTheDeflectionLimit) {
+  MujocoPlant plant(config());
+  plant.reset(Vector4(0, 0, 3.5, 0));
+  const double rate = 5.0 * M_PI / 180.0;
+  Vector2 prev = plant.fins();
+  double max_rate = 0;
+  for (int k = 0; k < 20; ++k) {
+    ASSERT_TRUE(plant.advance(Vector2(1.0, -1.0), 0.1));
+    max_rate = std::max(max_rate, (plant.fins() - prev).cwiseAbs().maxCoeff() / 0.1);
+    prev = plant.fins();
+  }
+  EXPECT_LT(max_rate, rate * 1.05);
+  EXPECT_NEAR(plant.fins()[kBow], 2.0 * rate, 0.01);  // 2 s at 5 deg/s, lagging a little
+  EXPECT_NEAR(plant.fins()[kStern], -2.0 * rate, 0.01);
+  // Held long enough, the elevators stop at 30 and 25 degrees.
+  for (int k = 0; k < 120; ++k) ASSERT_TRUE(plant.advance(Vector2(1.0, -1.0), 0.1));
+  EXPECT_NEAR(plant.fins()[kBow], 30.0 * M_PI / 180.0, 2e-3);
+  EXPECT_NEAR(plant.fins()[kStern], -25.0 * M_PI / 180.0, 2e-3);
+}
+
+TEST(MujocoPlant, NonFiniteCommandFailsCleanly) {
+  MujocoPlant plant(config());
+  plant.reset(Vector4(0, 0, 3.5, 0));
+  EXPECT_FALSE(plant.advance(Vector2(std::nan(""), 0.0), 0.1));
+  EXPECT_NE(plant.failure().find("not finite"), std::string::npos);
+}
+
+TEST(MujocoPlant, BlowUpIsReportedNotHidden) {
+  // An absurd initial pitch rate makes the state explode; MuJoCo would
+  // reset the data silently: the plant must say so.
+  MujocoPlant plant(config());
+  plant.reset(Vector4(0, 1e12, 3.5, 0));
+  bool ok = true;
+  for (int k = 0; k < 10 && ok; ++k) ok = plant.advance(Vector2::Zero(), 0.1);
+  EXPECT_FALSE(ok);
+  EXPECT_FALSE(plant.failure().empty());
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(MujocoPlant, BrokenMjcfGivesAClearError) {
+  const std::string path = write_temp("auvdive_broken.xml", "<mujoco><worldbody><body>");
+  MujocoPlantConfig c = config();
+  c.model_path = path;
+  try {
+    MujocoPlant plant(c);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("could not load"), std::string::npos) << e.what();
+  }
+  c.model_path = "/nonexistent/vehicle.xml";
+  EXPECT_THROW(MujocoPlant{c}, std::invalid_argument);
+}
+
+TEST(MujocoPlant, MissingNumericIsNamed) {
+  std::ifstream in(kModel);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "<numeric name=\"fin_lift_slope\"";
+  const auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, key.size(), "<numeric name=\"fin_lift_slope_typo\"");
+  // The copy keeps the mesh inline, so it loads from anywhere.
+  const std::string path = write_temp("auvdive_missing_numeric.xml", text);
+  MujocoPlantConfig c = config();
+  c.model_path = path;
+  try {
+    MujocoPlant plant(c);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("fin_lift_slope"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST(MujocoPlant, BadIntegratorIsRejected) {
+  MujocoPlantConfig c = config();
+  c.integrator = "leapfrog";
+  EXPECT_THROW(MujocoPlant{c}, std::invalid_argument);
+}
+
+// A 20 s dive in waves, sampled every control period.
+std::vector<double> dive(std::shared_ptr<const ocean::WaveField> waves) {
+  MujocoPlantConfig c = config();
+  c.waves = std::move(waves);
+  MujocoPlant plant(c);
+  plant.reset(Vector4(0, 0, 1.0, 0));
+  std::vector<double> trace;
+  for (int k = 0; k < 200; ++k) {
+    const Vector2 u(0.3 * std::sin(0.05 * k), -0.2 * std::cos(0.07 * k));
+    if (!plant.advance(u, 0.1)) break;
+    for (int i = 0; i < 4; ++i) trace.push_back(plant.state()[i]);
+    trace.push_back(plant.wave_load()[0]);
+  }
+  return trace;
+}
+
+TEST(MujocoPlant, TwoThreadsGiveTheSameTrajectoriesAsOneAfterTheOther) {
+  ocean::SeaSpec a, b;
+  a.seed = 11;
+  b.seed = 12;
+  b.heading = M_PI;
+  auto wa = std::make_shared<const ocean::WaveField>(a);
+  auto wb = std::make_shared<const ocean::WaveField>(b);
+  const std::vector<double> serial_a = dive(wa), serial_b = dive(wb);
+  ASSERT_EQ(serial_a.size(), 200u * 5u);
+  std::vector<double> par_a, par_b;
+  std::thread ta([&] { par_a = dive(wa); });
+  std::thread tb([&] { par_b = dive(wb); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(par_a, serial_a);  // bit for bit
+  EXPECT_EQ(par_b, serial_b);
+  EXPECT_NE(serial_a, serial_b);
+  EXPECT_EQ(registered_passive_models(), 0);
+}
+
+}  // namespace
+}  // namespace auvdive::physics
