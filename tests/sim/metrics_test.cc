@@ -1,0 +1,65 @@
+#include "src/sim/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace auvdive {
+namespace {
+
+// Rows of a first-order step response z = 3.5 (1 - exp(-t / tau)).
+std::vector<LogRow> step_rows(double tau, double duration) {
+  std::vector<LogRow> rows;
+  for (int k = 0; k * 0.1 <= duration + 1e-9; ++k) {
+    LogRow r;
+    r.t = k * 0.1;
+    r.x[kDepth] = 3.5 * (1 - std::exp(-r.t / tau));
+    r.ref = Vector2(3.5, 0);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+TEST(Metrics, StepResponseAgainstClosedForm) {
+  Scenario s;
+  s.duration = 100;
+  const auto rows = step_rows(5.0, 100.0);
+  const Metrics m = compute_metrics(s, rows);
+  // IAE = int 3.5 exp(-t/tau) = 3.5 tau (rectangle rule, Ts = 0.1: +/- 1 %)
+  EXPECT_NEAR(m.depth_iae, 3.5 * 5.0, 0.01 * 17.5 + 0.2);
+  // |e| <= 0.05 from t = tau ln(3.5 / 0.05)
+  EXPECT_NEAR(m.settling_time, 5.0 * std::log(70.0), 0.1);
+  EXPECT_EQ(m.depth_overshoot, 0.0);
+  EXPECT_EQ(m.constraint_violations, 0);  // starts on depth_min = 0: not counted
+}
+
+TEST(Metrics, ViolationsAndRates) {
+  Scenario s;
+  auto rows = step_rows(5.0, 10.0);
+  rows[20].x[kPitch] = 6.0 * M_PI / 180;              // pitch over 5 deg
+  rows[30].fins[kBow] = 1.0 * M_PI / 180;             // 1 deg in one sample: 10 deg/s
+  rows[50].x[kDepth] = 5.2;                           // below depth_max
+  const Metrics m = compute_metrics(s, rows);
+  EXPECT_EQ(m.violations_pitch, 1);
+  EXPECT_EQ(m.violations_rate, 2);  // up and back down
+  EXPECT_EQ(m.violations_depth, 1);
+  EXPECT_EQ(m.constraint_violations, 4);
+  EXPECT_NEAR(m.max_abs_bow_rate, 10 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(m.bow_travel, 2 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(m.depth_overshoot, 1.7, 1e-12);
+}
+
+TEST(Metrics, NeverSettledIsNaN) {
+  Scenario s;
+  const Metrics m = compute_metrics(s, step_rows(100.0, 20.0));
+  EXPECT_TRUE(std::isnan(m.settling_time));
+}
+
+TEST(Metrics, Quantiles) {
+  EXPECT_DOUBLE_EQ(quantile({3, 1, 2}, 0.5), 2.0);
+  EXPECT_DOUBLE_EQ(quantile({0, 10}, 0.99), 9.9);
+  EXPECT_TRUE(std::isnan(quantile({}, 0.5)));
+}
+
+}  // namespace
+}  // namespace auvdive
