@@ -36,8 +36,9 @@
 -->
 <mujoco model="dolphin_mk2">
   <compiler angle="radian" autolimits="true"/>
+  <!-- no contacts and no constraint solver: the servos and the slew limiter bound the elevators -->
   <option timestep="0.001" integrator="implicit" gravity="0 0 -9.81">
-    <flag contact="disable"/>
+    <flag contact="disable" constraint="disable"/>
   </option>
 
   <custom>

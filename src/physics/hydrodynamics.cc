@@ -42,6 +42,22 @@ Hydrodynamics::Hydrodynamics(VehicleParams params, std::shared_ptr<const ocean::
   point_x_.push_back(params_.mast_x);
   point_z_.push_back(0.5 * (params_.mast_base_z + params_.mast_top_z));
   now_.assign(point_x_.size(), ocean::PointKinematics{});
+  // Points on the strip line between two stations take its kinematics.
+  for (int p = n_strips_; p < num_points(); ++p) {
+    const bool mast = p == n_strips_ + 2;
+    const bool on_axis = mast || std::abs(point_z_[p] - params_.axis_z) < 1e-9;
+    bool placed = false;
+    for (int i = 0; on_axis && i + 1 < n_strips_; ++i) {
+      const double x0 = params_.strip_x[i], x1 = params_.strip_x[i + 1];
+      const double lo = std::min(x0, x1), hi = std::max(x0, x1);
+      if (point_x_[p] >= lo && point_x_[p] <= hi && hi > lo) {
+        on_line_.push_back({p, i, (point_x_[p] - x0) / (x1 - x0)});
+        placed = true;
+        break;
+      }
+    }
+    if (!placed) off_line_.push_back(p);
+  }
 }
 
 void Hydrodynamics::reset() {
@@ -64,10 +80,23 @@ void Hydrodynamics::sample(double t, const SnamePose& pose,
     xe[p] = pose.x + point_x_[p] * c + point_z_[p] * s;
     de[p] = pose.depth - point_x_[p] * s + point_z_[p] * c;
   }
-  // The strips lie on a line (one phasor recurrence); fins and mast apart.
+  // The strips lie on a line (one phasor recurrence); fins and mast
+  // between two stations are interpolated along it, the rest apart.
   waves_->kinematics(t, xe.data(), nullptr, de.data(), n_strips_, out->data());
-  waves_->kinematics(t, xe.data() + n_strips_, nullptr, de.data() + n_strips_, n - n_strips_,
-                     out->data() + n_strips_);
+  for (const OnLine& l : on_line_) {
+    const ocean::PointKinematics& a = (*out)[l.strip];
+    const ocean::PointKinematics& b = (*out)[l.strip + 1];
+    ocean::PointKinematics& k = (*out)[l.point];
+    const double s1 = l.weight, s0 = 1.0 - l.weight;
+    k.eta = s0 * a.eta + s1 * b.eta;
+    k.u = s0 * a.u + s1 * b.u;
+    k.w = s0 * a.w + s1 * b.w;
+    k.du = s0 * a.du + s1 * b.du;
+    k.dw = s0 * a.dw + s1 * b.dw;
+  }
+  for (int p : off_line_) {
+    waves_->kinematics(t, &xe[p], nullptr, &de[p], 1, out->data() + p);
+  }
 }
 
 std::vector<ocean::PointKinematics> Hydrodynamics::exact_kinematics(double t,

@@ -88,7 +88,7 @@ class Hydrodynamics {
   // The water's kinematics at the sample points now (interpolated), for
   // tests: points are the hull strips, then bow fin, stern fin, mast.
   const std::vector<ocean::PointKinematics>& kinematics(double t, const SnamePose& pose);
-  // The same evaluated exactly (no interpolation).
+  // The same sampled at t itself (no interpolation in time).
   std::vector<ocean::PointKinematics> exact_kinematics(double t, const SnamePose& pose) const;
   int num_points() const { return static_cast<int>(point_x_.size()); }
 
@@ -108,6 +108,15 @@ class Hydrodynamics {
   // Sample points, SNAME body frame.
   std::vector<double> point_x_, point_z_;
   int n_strips_;
+  // Fins and mast whose kinematics are interpolated along the hull's strip
+  // line (index of the strip aft of them and the weight of the one ahead);
+  // the others are evaluated on their own.
+  struct OnLine {
+    int point, strip;
+    double weight;
+  };
+  std::vector<OnLine> on_line_;
+  std::vector<int> off_line_;
   // The interpolation window [a.t, b.t] and the interpolated kinematics.
   Sample a_, b_;
   bool window_valid_ = false;

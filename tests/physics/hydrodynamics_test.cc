@@ -78,6 +78,38 @@ TEST(WaveInterpolation, ErrorStaysUnderTheLinearInterpolationBound) {
   }
 }
 
+TEST(WaveInterpolation, FinsTakeTheStripLineWithinTheSpatialBound) {
+  // The fins sit on the hull axis between two strips; their kinematics
+  // come from interpolation along the strips, error <= (k dx)^2/8 per
+  // component.
+  const VehicleParams p = dolphin();
+  const auto waves = sea_state_3(M_PI / 4);
+  Hydrodynamics hydro(p, waves, 0.0);
+  const double dx = std::abs(p.strip_x[1] - p.strip_x[0]);
+  double bound_w = 0;
+  for (const ocean::WaveComponent& c : waves->components()) {
+    const double kx = c.k * std::abs(std::cos(M_PI / 4));
+    bound_w += c.amplitude * c.omega * std::exp(-c.k * 3.0) * kx * kx * dx * dx / 8.0;
+  }
+  double err = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double t = 0.1 * i;
+    const SnamePose pose = moving_pose(t);
+    const auto k = hydro.exact_kinematics(t, pose);
+    for (int f = 0; f < 2; ++f) {
+      const FinParams& fin = p.fins[f];
+      double ex, ez;
+      earth_from_body(pose.pitch, fin.x, fin.z, &ex, &ez);
+      const double x = pose.x + ex, d = pose.depth + ez;
+      ocean::PointKinematics direct;
+      waves->kinematics(t, &x, nullptr, &d, 1, &direct);
+      err = std::max(err, std::abs(k[hydro.num_points() - 3 + f].w - direct.w));
+    }
+  }
+  EXPECT_GT(err, 0.0);
+  EXPECT_LE(err, bound_w * 1.2);  // the depth varies a little along the line too
+}
+
 TEST(WaveLoad, MatchesTheOceanModulesMorisonWaveLoad) {
   // Level and fully submerged, the waves' share of the hull load is the
   // Morison inertia plus the change of cross-flow drag, as src/ocean
