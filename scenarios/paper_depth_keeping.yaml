@@ -8,14 +8,18 @@ plant:
 vehicle:
   speed: 1.832
 controller:
-  type: pid
+  type: pc-nmol
   period: 0.1
   horizon: 30          # Np
   control_horizon: 2   # Nu
   output_weight: 1     # Q = I
   input_weight: 10     # R = 10 I
+  qp_solver: active-set
+  linearization: paper
 observer:
-  type: truth
+  type: roso
+  gain: lmi
+  lipschitz: 0.01
 reference:
   depth: 3.5
   pitch_deg: 0

@@ -3,8 +3,12 @@
 #include <stdexcept>
 
 #include "controllers/baseline/pid.h"
+#include "controllers/mpc/pc_nmol.h"
+#include "controllers/observer/observer_factory.h"
 #include "src/model/paper_model.h"
 #include "src/model/paper_plant.h"
+#include "src/sim/mujoco_setup.h"
+#include "src/sim/ocean_setup.h"
 
 namespace auvdive {
 
@@ -18,7 +22,7 @@ ActuatorLimits actuator_limits(const Scenario& s) {
   return l;
 }
 
-[[maybe_unused]] OutputLimits output_limits(const Scenario& s) {
+OutputLimits output_limits(const Scenario& s) {
   OutputLimits l;
   l.pitch_limit = s.constraints.pitch_limit;
   l.depth_min = s.constraints.depth_min;
@@ -37,18 +41,30 @@ std::unique_ptr<Plant> make_plant(const Scenario& s,
     c.load_scale = s.waves.load_scale;
     c.heave_mass = s.vehicle.heave_mass;
     c.pitch_inertia = s.vehicle.pitch_inertia;
-    if (waves && !waves->is_calm()) {
-      throw ScenarioError(s.source + ": waves.spectrum: waves on the paper plant need the ocean "
-                          "module");
-    }
+    if (waves && !waves->is_calm()) c.wave_load = paper_plant_wave_load(s, waves);
     return std::make_unique<PaperModelPlant>(std::move(c));
+  }
+  if (s.plant.type == "mujoco") {
+    try {
+      return make_mujoco_plant(s, waves);
+    } catch (const std::invalid_argument& e) {
+      // an MJCF that does not load is bad input, like a scenario error
+      throw ScenarioError(s.source + ": plant.model: " + e.what());
+    }
   }
   throw ScenarioError(s.source + ": plant.type: '" + s.plant.type + "' is not available");
 }
 
-std::unique_ptr<Observer> make_observer(const Scenario& s, const std::string& type) {
+std::unique_ptr<Observer> make_loop_observer(const Scenario& s, const std::string& type) {
   if (type == "truth") return std::make_unique<TruthObserver>();
-  throw ScenarioError(s.source + ": observer.type: '" + type + "' is not available");
+  ObserverConfig c;
+  c.type = type;
+  c.gain = s.observer.gain;
+  c.model = controller_model(s);
+  c.lipschitz = s.observer.lipschitz;
+  c.initial_estimate = Vector4(s.observer.heave_vel, s.observer.pitch_rate, s.observer.depth,
+                               s.observer.pitch);
+  return make_observer(c);
 }
 
 std::unique_ptr<Controller> make_controller(const Scenario& s) {
@@ -63,6 +79,23 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     c.pitch_kd = s.controller.pid.pitch_kd;
     c.integral_limit = s.controller.pid.integral_limit;
     return std::make_unique<PidController>(std::move(c));
+  }
+  if (s.controller.type == "pc-nmol") {
+    PcNmolConfig c;
+    c.model = controller_model(s);
+    c.horizon = s.controller.horizon;
+    c.control_horizon = s.controller.control_horizon;
+    c.output_weight = s.controller.output_weight;
+    c.input_weight = s.controller.input_weight;
+    parse_qp_solver(s.controller.qp_solver.c_str(), &c.qp_solver);
+    parse_linearization(s.controller.linearization.c_str(), &c.linearization);
+    c.hildreth_max_iterations = s.controller.hildreth_max_iterations;
+    c.hildreth_tolerance = s.controller.hildreth_tolerance;
+    c.soft_penalty = s.controller.soft_penalty;
+    c.actuator = actuator_limits(s);
+    c.outputs = output_limits(s);
+    c.period = s.controller.period;
+    return std::make_unique<PcNmolController>(std::move(c));
   }
   throw ScenarioError(s.source + ": controller.type: '" + s.controller.type +
                       "' is not available");
@@ -79,10 +112,10 @@ DiveModel controller_model(const Scenario& s) {
 LoopParts make_loop_parts(const Scenario& s, std::shared_ptr<const ocean::WaveField> waves) {
   LoopParts p;
   p.plant = make_plant(s, waves);
-  p.observer = make_observer(s, s.observer.type);
+  p.observer = make_loop_observer(s, s.observer.type);
   if (s.observer.compare) {
     const std::string other = s.observer.type == "foso" ? "roso" : "foso";
-    p.compare_observer = make_observer(s, other);
+    p.compare_observer = make_loop_observer(s, other);
   }
   p.controller = make_controller(s);
   return p;

@@ -7,6 +7,9 @@
 
 #include "src/report/plot.h"
 #include "src/sim/components.h"
+#include "src/physics/mujoco_plant.h"
+#include "src/sim/ocean_setup.h"
+#include "src/sim/trajectory.h"
 #include "src/sim/progress.h"
 
 namespace auvdive {
@@ -205,7 +208,7 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
 
 RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   RunOutcome out;
-  std::shared_ptr<const ocean::WaveField> waves;
+  const std::shared_ptr<const ocean::WaveField> waves = make_wave_field(s);
   LoopParts parts = make_loop_parts(s, waves);
 
   std::ofstream log;
@@ -215,6 +218,24 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
     log.open(opt.out_dir + "/log.csv");
     if (!log) throw std::runtime_error("cannot write " + opt.out_dir + "/log.csv");
     log << log_csv_header();
+  }
+
+  // MuJoCo runs also record the trajectory (qpos at the render frame rate),
+  // so that a video can be made again without re-simulating
+  std::unique_ptr<TrajectoryWriter> trajectory;
+  if (auto* mj = dynamic_cast<physics::MujocoPlant*>(parts.plant.get());
+      mj && !opt.out_dir.empty()) {
+    trajectory = std::make_unique<TrajectoryWriter>(opt.out_dir + "/trajectory.csv",
+                                                    s.render.fps, mj->model()->nq);
+    const ReferenceFn reference = make_reference(s);
+    mj->set_step_callback([mj, &trajectory, reference](const mjModel*, const mjData* d) {
+      if (!trajectory->due(d->time)) return;
+      const physics::SnamePose pose = mj->pose();
+      const Vector2 fins = mj->fins();
+      const Vector2 ref = reference(d->time);
+      trajectory->write(d->time, d->qpos, pose.depth, pose.pitch, fins[kBow], fins[kStern],
+                        ref[0], ref[1]);
+    });
   }
 
   ProgressBar bar(opt.progress_label, s.duration, opt.quiet);
@@ -228,6 +249,7 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   out.loop = run_closed_loop(s, parts, hooks);
   bar.finish(out.loop.ok ? "done" : "stopped");
   if (log.is_open()) log.close();
+  if (trajectory) trajectory->flush();
 
   out.ok = out.loop.ok;
   out.status = out.loop.status;
