@@ -1,0 +1,50 @@
+// The head-up display drawn over each frame: time, depth, pitch, elevator
+// angles, the controller, observer and sea state, and two live panels of
+// depth and pitch against their references (MuJoCo's mjvFigure).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace auvdive::render {
+
+// What the HUD shows besides the numbers: fixed for a run.
+struct HudLabels {
+  std::string controller;  // e.g. "pc-nmol"
+  std::string observer;    // e.g. "roso"
+  std::string sea;         // e.g. "pierson-moskowitz Hs 0.88 m T0 7.5 s"
+};
+
+// The series of a rendered run, one entry per frame (SNAME, radians).
+struct HudSeries {
+  std::vector<double> t, depth, pitch, bow, stern, depth_ref, pitch_ref;
+  int frames() const { return static_cast<int>(t.size()); }
+};
+
+class Hud {
+ public:
+  // Throws std::invalid_argument when the series' vectors differ in length.
+  Hud(HudLabels labels, HudSeries series);
+  ~Hud();
+
+  // Draws the HUD of frame k (its text, and the panels from frame 0 to k)
+  // into viewport with the renderer's context.
+  void draw(int k, mjrRect viewport, const mjrContext* con);
+
+  const HudSeries& series() const { return series_; }
+
+ private:
+  // Fills one panel with series a (solid) and its reference b (dashed
+  // colour) up to frame k, at most mjMAXLINEPNT points each.
+  void fill_panel(mjvFigure* fig, const std::vector<double>& a, const std::vector<double>& b,
+                  double scale, int k);
+
+  HudLabels labels_;
+  HudSeries series_;
+  std::unique_ptr<mjvFigure> depth_fig_, pitch_fig_;
+};
+
+}  // namespace auvdive::render
