@@ -20,10 +20,11 @@ std::mutex& plplot_lock() {
 constexpr int kPalette[][3] = {
     {255, 255, 255}, {40, 40, 40},    {31, 119, 180}, {214, 39, 40},  {44, 160, 44},
     {255, 127, 14},  {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {23, 190, 207},
-    {188, 189, 34},  {127, 127, 127}, {160, 160, 160}};
+    {188, 189, 34},  {127, 127, 127}, {160, 160, 160}, {225, 225, 225}};
 constexpr int kFirstLine = 2;
 constexpr int kLineColours = 10;
 constexpr int kGuideColour = 12;
+constexpr int kGridColour = 13;
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -144,7 +145,7 @@ bool write_png(const Figure& fig, const std::string& path, std::string* error) {
     const Panel& panel = fig.panels[p];
     pladv(0);
     plschr(0.0, 0.85);
-    plvpor(0.09, 0.80, 0.14, 0.86);
+    plvpor(0.08, 0.97, 0.14, 0.86);
 
     Range xr, yr;
     for (const Series& s : panel.series) {
@@ -155,9 +156,13 @@ bool write_png(const Figure& fig, const std::string& path, std::string* error) {
     xr.finish(false);
     yr.finish(true);
     plwind(xr.lo, xr.hi, yr.lo, yr.hi);
+    // a light grid under a dark frame
+    plcol0(kGridColour);
+    plwidth(0.5);
+    plbox("g", 0.0, 0, "g", 0.0, 0);
     plcol0(1);
     plwidth(1.0);
-    plbox("bcnstg", 0.0, 0, panel.log_y ? "bcnstvgl" : "bcnstvg", 0.0, 0);
+    plbox("bcnst", 0.0, 0, panel.log_y ? "bcnstvl" : "bcnstv", 0.0, 0);
     const std::string top = (p == 0 && !fig.title.empty())
                                 ? fig.title + (panel.title.empty() ? "" : ": " + panel.title)
                                 : panel.title;
@@ -207,8 +212,10 @@ bool write_png(const Figure& fig, const std::string& path, std::string* error) {
       const PLINT n = static_cast<PLINT>(texts.size());
       std::vector<PLINT> text_colors(n, 1), box_colors(n, 0), box_patterns(n, 0);
       std::vector<PLFLT> box_scales(n, 0.0), box_widths(n, 0.0);
-      pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT |
-               PL_POSITION_OUTSIDE, 0.01, 0.0, 0.1, 0, 1, 1, 0, 0, n, opt.data(), 0.8, 0.7, 1.6,
+      plschr(0.0, 0.7);
+      pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+               PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE, 0.01, 0.02, 0.08, 0, 1,
+               1, 0, 0, n, opt.data(), 0.8, 0.7, 1.6,
                0.0, text_colors.data(), texts.data(), box_colors.data(), box_patterns.data(),
                box_scales.data(), box_widths.data(), colors.data(), styles.data(), widths.data(),
                symcolors.data(), symscales.data(), symnumbers.data(), symbols.data());

@@ -186,8 +186,26 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
       }
       f3.panels.push_back(p);
     };
+    // the errors show the comparison better than the overlaid states
+    auto add_error = [&](const char* what, const char* unit, int idx) {
+      Panel p;
+      p.title = what;
+      p.ylabel = unit;
+      std::vector<double> err, cmp;
+      for (const LogRow& r : rows) {
+        err.push_back(r.x_hat[idx] - r.x[idx]);
+        cmp.push_back(r.x_cmp[idx] - r.x[idx]);
+      }
+      p.series.push_back(Series{s.observer.type, t, err, 1});
+      if (s.observer.compare) {
+        p.series.push_back(Series{s.observer.type == "foso" ? "roso" : "foso", t, cmp, 2});
+      }
+      f3.panels.push_back(p);
+    };
     add("heave velocity w (down +)", "w [m/s]", kHeaveVel);
     add("pitch rate q (nose-up +)", "q [rad/s]", kPitchRate);
+    add_error("heave velocity estimation error", "error [m/s]", kHeaveVel);
+    add_error("pitch rate estimation error", "error [rad/s]", kPitchRate);
     if (!report::write_png(f3, dir + "/figures/estimation.png", error)) return false;
   }
 

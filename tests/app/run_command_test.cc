@@ -108,3 +108,31 @@ TEST(RunCommand, ScenarioErrorsExitWithTwoAndNameTheKey) {
 
 }  // namespace
 }  // namespace auvdive
+
+namespace auvdive {
+namespace {
+
+// The paper's Fig. 2 set-up: ROSO and FOSO on the same data in one run.
+TEST(RunCommand, ObserverComparisonRun) {
+  const auto dir = testing::temp_dir("observers");
+  const auto r = testing::run_auvdive("run scenarios/paper_observers.yaml --quiet --set duration=30 "
+                                      "--out '" + dir.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(testing::read_file(dir / "summary.json"));
+  for (const char* obs : {"roso", "foso"}) {
+    ASSERT_TRUE(j["observers"].contains(obs)) << j.dump();
+    // both start 0.2 m/s off and converge: the RMS error is well under it
+    EXPECT_GT(j["observers"][obs]["rmse_heave_vel"].get<double>(), 0.0);
+    EXPECT_LT(j["observers"][obs]["rmse_heave_vel"].get<double>(), 0.05);
+  }
+  EXPECT_DOUBLE_EQ(j["observer_rmse_heave_vel"].get<double>(),
+                   j["observers"]["roso"]["rmse_heave_vel"].get<double>());
+  EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "estimation.png"));
+  // the log carries both estimates
+  const std::string log = testing::read_file(dir / "log.csv");
+  EXPECT_EQ(log.find("nan"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace auvdive

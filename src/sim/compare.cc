@@ -1,0 +1,146 @@
+#include "src/sim/compare.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "src/report/plot.h"
+#include "src/sim/csv_table.h"
+#include "src/sim/metrics.h"
+
+namespace auvdive {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+struct RunData {
+  std::string dir, label;
+  nlohmann::json summary;
+  CsvTable log;
+  std::vector<double> solve_us;
+};
+
+RunData load_run(const std::string& dir) {
+  RunData r;
+  r.dir = dir;
+  const fs::path summary = fs::path(dir) / "summary.json";
+  std::ifstream in(summary);
+  if (!in) throw std::runtime_error(dir + ": not a run directory (no summary.json)");
+  try {
+    in >> r.summary;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(summary.string() + ": " + e.what());
+  }
+  r.log = read_csv((fs::path(dir) / "log.csv").string());
+  const fs::path timing = fs::path(dir) / "timing.csv";
+  if (fs::exists(timing)) r.solve_us = read_csv(timing.string()).at("solve_time_us");
+  std::string name = fs::path(dir).filename().string();
+  if (name.empty()) name = fs::path(dir).parent_path().filename().string();
+  r.label = r.summary.value("controller", std::string("?")) + " + " +
+            r.summary.value("observer", std::string("?")) + " (" + name + ")";
+  return r;
+}
+
+std::vector<double> scaled(const std::vector<double>& v, double k) {
+  std::vector<double> out(v);
+  for (double& x : out) x *= k;
+  return out;
+}
+
+std::string cell(const nlohmann::json& j, const char* key, double scale, const char* fmt) {
+  if (!j.contains(key) || j[key].is_null()) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, j[key].get<double>() * scale);
+  return buf;
+}
+
+std::string number(double v, const char* fmt) {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+}  // namespace
+
+CompareResult compare_runs(const std::vector<std::string>& run_dirs, const std::string& out_dir) {
+  if (run_dirs.empty()) throw std::runtime_error("compare: no run directories given");
+  std::vector<RunData> runs;
+  for (const auto& d : run_dirs) runs.push_back(load_run(d));
+  fs::create_directories(out_dir);
+  CompareResult result;
+
+  using report::Figure;
+  using report::Panel;
+  using report::Series;
+
+  // Fig. 4: depth and pitch of every run, with the first run's references
+  Figure f4;
+  f4.title = "Depth and pitch (paper Fig. 4)";
+  Panel depth{"depth (down +)", "depth [m]"}, pitch{"pitch (nose-up +)", "pitch [deg]"};
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const auto& t = runs[i].log.at("t");
+    depth.series.push_back(Series{runs[i].label, t, runs[i].log.at("depth"), int(i)});
+    pitch.series.push_back(
+        Series{runs[i].label, t, scaled(runs[i].log.at("pitch"), kRadToDeg), int(i)});
+  }
+  const auto& t0 = runs.front().log.at("t");
+  depth.series.push_back(Series{"reference", t0, runs.front().log.at("depth_ref"), 9, true});
+  pitch.series.push_back(
+      Series{"reference", t0, scaled(runs.front().log.at("pitch_ref"), kRadToDeg), 9, true});
+  f4.panels = {depth, pitch};
+  std::string err;
+  const std::string fig4 = out_dir + "/fig4_depth_pitch.png";
+  if (!report::write_png(f4, fig4, &err)) throw std::runtime_error(err);
+  result.files.push_back(fig4);
+
+  // Fig. 5: bow and stern elevators
+  Figure f5;
+  f5.title = "Elevator angles (paper Fig. 5)";
+  Panel bow{"bow elevator", "angle [deg]"}, stern{"stern elevator", "angle [deg]"};
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const auto& t = runs[i].log.at("t");
+    bow.series.push_back(Series{runs[i].label, t, scaled(runs[i].log.at("bow"), kRadToDeg), int(i)});
+    stern.series.push_back(
+        Series{runs[i].label, t, scaled(runs[i].log.at("stern"), kRadToDeg), int(i)});
+  }
+  f5.panels = {bow, stern};
+  const std::string fig5 = out_dir + "/fig5_elevators.png";
+  if (!report::write_png(f5, fig5, &err)) throw std::runtime_error(err);
+  result.files.push_back(fig5);
+
+  // the metrics table
+  std::ostringstream md;
+  md << "| run | status | depth IAE [m s] | settling time [s] | overshoot [m] | max abs pitch [deg] "
+        "| bow travel [deg] | stern travel [deg] | bow rate RMS [deg/s] | stern rate RMS [deg/s] "
+        "| solve median [us] | solve p99 [us] |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const RunData& r : runs) {
+    const auto& j = r.summary;
+    md << "| " << r.label << " | " << j.value("status", std::string("?")) << " | "
+       << cell(j, "depth_iae", 1, "%.2f") << " | " << cell(j, "settling_time", 1, "%.1f") << " | "
+       << cell(j, "depth_overshoot", 1, "%.3f") << " | "
+       << cell(j, "max_abs_pitch", kRadToDeg, "%.2f") << " | "
+       << cell(j, "bow_travel", kRadToDeg, "%.1f") << " | "
+       << cell(j, "stern_travel", kRadToDeg, "%.1f") << " | "
+       << cell(j, "bow_rate_rms", kRadToDeg, "%.3f") << " | "
+       << cell(j, "stern_rate_rms", kRadToDeg, "%.3f") << " | "
+       << number(quantile(r.solve_us, 0.5), "%.1f") << " | "
+       << number(quantile(r.solve_us, 0.99), "%.1f") << " |\n";
+  }
+  result.table = md.str();
+  const std::string table = out_dir + "/metrics.md";
+  std::ofstream(table) << result.table;
+  result.files.push_back(table);
+  return result;
+}
+
+}  // namespace auvdive
