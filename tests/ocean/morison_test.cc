@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 
@@ -155,6 +156,44 @@ TEST(MorisonTest, WaveShareExcludesStillWaterDrag) {
   const HullLoad share = morison_wave_load(sea, s, {0.65, 1.95}, m, 10.0);
   EXPECT_NEAR(share.heave_force, total.heave_force - still.heave_force, 1e-9);
   EXPECT_NEAR(share.pitch_moment, total.pitch_moment - still.pitch_moment, 1e-9);
+}
+
+// The paper's sea on a 5.94 m x 0.99 m hull at 3.5 m running at 1.832 m/s,
+// inertia only: component i gives a force and moment of amplitude
+//   rho Cm A a w^2 e^{-kd} (2/kc) sin(kc h)  and
+//   rho Cm A a w^2 e^{-kd} 2 (sin(kc h)/kc^2 - h cos(kc h)/kc),
+// kc = k cos(heading) the wavenumber along the hull, h = L/2, so the load's
+// variance is the sum of their squares over 2. One hour of the strip sum
+// (16 strips) agrees within 3 % (the midpoint rule is within 0.3 %; the
+// rest is the finite record).
+TEST(MorisonTest, IrregularSeaLoadVarianceMatchesTheComponentSum) {
+  const SeaSpec spec;  // PM, Hs 0.88 m, T0 7.5 s, 45 deg, 271 components
+  const WaveField sea(spec);
+  const double L = 5.94, D = 0.99, A = M_PI / 4 * D * D, h = L / 2, d = 3.5, U = 1.832;
+  double var_z = 0, var_m = 0;
+  for (const WaveComponent& c : sea.components()) {
+    const double kc = c.k * std::cos(spec.heading);
+    const double amp = kRho * 1.95 * A * c.amplitude * c.omega * c.omega * std::exp(-c.k * d);
+    const double z = amp * 2 / kc * std::sin(kc * h);
+    const double m = amp * 2 * (std::sin(kc * h) / (kc * kc) - h * std::cos(kc * h) / kc);
+    var_z += 0.5 * z * z;
+    var_m += 0.5 * m * m;
+  }
+  const HullStrips strips = make_hull_strips(L, D, 16);
+  double sz = 0, sm = 0;
+  int n = 0;
+  for (double t = 0; t < 3600; t += 0.1, ++n) {
+    HullMotion motion;
+    motion.x = U * t;
+    motion.depth = d;
+    const HullLoad l = morison_hull_load(sea, strips, {0.0, 1.95}, motion, t);
+    sz += l.heave_force * l.heave_force;
+    sm += l.pitch_moment * l.pitch_moment;
+  }
+  EXPECT_NEAR(std::sqrt(sz / n / var_z), 1.0, 0.03);
+  EXPECT_NEAR(std::sqrt(sm / n / var_m), 1.0, 0.03);
+  std::printf("inertia-only std: Z %.0f N (components %.0f), M %.0f N m (components %.0f)\n",
+              std::sqrt(sz / n), std::sqrt(var_z), std::sqrt(sm / n), std::sqrt(var_m));
 }
 
 TEST(MorisonTest, MismatchedStripsAreRejected) {
