@@ -70,11 +70,18 @@ struct NpcCallbacks {
     auto* c = static_cast<NpcController*>(data);
     if (c->cfg_.force_failure) throw nlopt::forced_stop();
     c->evaluate(x);
-    double f = cost_with_gradient(c, static_cast<int>(n), grad);
-    // rho * sum of the slacks.
+    // (tracking cost + rho * sum of the slacks) / rho: the same minimizer,
+    // slack gradients of 1. Unscaled, the 1e4 slack gradients next to the
+    // small curvature in dU leave SLSQP roundoff-limited (mode 8) on most
+    // soft steps.
+    const double rho = c->cfg_.soft_penalty;
+    double f = cost_with_gradient(c, static_cast<int>(n), grad) / rho;
+    if (grad != nullptr) {
+      for (int j = 0; j < c->num_moves_; ++j) grad[j] /= rho;
+    }
     for (unsigned k = c->num_moves_; k < n; ++k) {
-      f += c->cfg_.soft_penalty * x[k];
-      if (grad != nullptr) grad[k] = c->cfg_.soft_penalty;
+      f += x[k];
+      if (grad != nullptr) grad[k] = 1.0;
     }
     return f;
   }
