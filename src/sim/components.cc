@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "controllers/baseline/pid.h"
+#include "controllers/mpc/npc.h"
 #include "controllers/mpc/pc_nmol.h"
 #include "controllers/observer/observer_factory.h"
 #include "src/model/paper_model.h"
@@ -96,6 +97,24 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     c.outputs = output_limits(s);
     c.period = s.controller.period;
     return std::make_unique<PcNmolController>(std::move(c));
+  }
+  if (s.controller.type == "npc") {
+    // The PC-NMOL cost, weights and bounds; the full model for prediction.
+    NpcConfig c;
+    c.model = controller_model(s);
+    c.horizon = s.controller.horizon;
+    c.control_horizon = s.controller.control_horizon;
+    c.output_weight = s.controller.output_weight;
+    c.input_weight = s.controller.input_weight;
+    c.soft_penalty = s.controller.soft_penalty;
+    c.actuator = actuator_limits(s);
+    c.outputs = output_limits(s);
+    c.period = s.controller.period;
+    c.max_iterations = s.controller.npc.max_iterations;
+    c.max_time = s.controller.npc.max_time;
+    c.tolerance = s.controller.npc.tolerance;
+    c.force_failure = s.controller.npc.force_failure;
+    return std::make_unique<NpcController>(std::move(c));
   }
   throw ScenarioError(s.source + ": controller.type: '" + s.controller.type +
                       "' is not available");
