@@ -9,6 +9,17 @@
 #include "src/render/render_run.h"
 
 namespace auvdive::app {
+
+// "1280x720" into width and height; false on anything else.
+bool parse_size(const std::string& text, int* width, int* height) {
+  static const std::regex kSize("([0-9]{1,5})[xX]([0-9]{1,5})");
+  std::smatch m;
+  if (!std::regex_match(text, m, kSize)) return false;
+  *width = std::stoi(m[1]);
+  *height = std::stoi(m[2]);
+  return true;
+}
+
 namespace {
 
 struct RenderArgs {
@@ -21,16 +32,6 @@ struct RenderArgs {
   bool video = true;
   bool quiet = false;
 };
-
-// "1280x720" into width and height; false on anything else.
-bool parse_size(const std::string& text, int* width, int* height) {
-  static const std::regex kSize("([0-9]{1,5})[xX]([0-9]{1,5})");
-  std::smatch m;
-  if (!std::regex_match(text, m, kSize)) return false;
-  *width = std::stoi(m[1]);
-  *height = std::stoi(m[2]);
-  return true;
-}
 
 int render_command(const RenderArgs& a) {
   render::RenderOptions opt;

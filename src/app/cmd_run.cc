@@ -1,9 +1,11 @@
-// auvdive run SCENARIO.yaml [--out DIR] [--set key=value]... [--quiet]
+// auvdive run SCENARIO.yaml [--out DIR] [--set key=value]... [--render [--fps F]
+//             [--size WxH] [--camera C]] [--quiet]
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "src/app/commands.h"
+#include "src/render/render_run.h"
 #include "src/sim/run.h"
 #include "src/sim/scenario.h"
 
@@ -15,12 +17,32 @@ struct RunArgs {
   std::string out;
   std::vector<std::string> sets;
   bool quiet = false;
+  bool render = false;
+  double fps = 0;
+  std::string size;
+  std::string camera;
 };
 
 int run_command(const RunArgs& a) {
   std::vector<Override> overrides;
   for (const auto& s : a.sets) overrides.push_back(parse_override(s));
+  // the render options are scenario keys, so the trajectory is recorded at
+  // the frame rate the video will use and scenario.yaml says how it was made
+  if (a.fps > 0) overrides.push_back({"render.fps", std::to_string(static_cast<int>(a.fps))});
+  if (!a.size.empty()) {
+    int w = 0, h = 0;
+    if (!parse_size(a.size, &w, &h)) {
+      throw ScenarioError("--size " + a.size + ": expected WIDTHxHEIGHT, e.g. 1280x720");
+    }
+    overrides.push_back({"render.width", std::to_string(w)});
+    overrides.push_back({"render.height", std::to_string(h)});
+  }
+  if (!a.camera.empty()) overrides.push_back({"render.camera", a.camera});
   const Scenario s = load_scenario(a.scenario, overrides);
+  if (a.render && s.plant.type != "mujoco") {
+    throw ScenarioError(a.scenario + ": --render draws MuJoCo runs; plant.type is '" +
+                        s.plant.type + "' (expected 'mujoco')");
+  }
   RunOptions opt;
   opt.out_dir = a.out.empty() ? "renders/" + s.name : a.out;
   opt.quiet = a.quiet;
@@ -40,12 +62,19 @@ int run_command(const RunArgs& a) {
                 m.max_abs_stern * 180 / M_PI, m.constraint_violations);
     std::printf("  wrote %s\n", opt.out_dir.c_str());
   }
+  int render_status = 0;
+  if (a.render) {
+    // a run that stopped early is rendered up to where it stopped
+    render::RenderOptions ro;
+    ro.quiet = a.quiet;
+    render_status = render::render_run_directory(opt.out_dir, ro);
+  }
   if (!r.ok) {
     std::fprintf(stderr, "auvdive run: %s: the run stopped: %s (files up to that point are in %s)\n",
                  a.scenario.c_str(), r.status.c_str(), opt.out_dir.c_str());
     return 1;
   }
-  return 0;
+  return render_status;
 }
 
 void register_run(CLI::App& app, int* exit_code) {
@@ -54,6 +83,12 @@ void register_run(CLI::App& app, int* exit_code) {
   cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("--out", args->out, "Run directory (default renders/<scenario name>)");
   add_set_option(cmd, &args->sets);
+  cmd->add_flag("--render", args->render,
+                "Also render frames/ and video.mp4 (MuJoCo runs; see `auvdive render`)");
+  cmd->add_option("--fps", args->fps, "Frame rate of the trajectory and video (render.fps)")
+      ->check(CLI::Range(1.0, 240.0));
+  cmd->add_option("--size", args->size, "Frame size WIDTHxHEIGHT (render.width, render.height)");
+  cmd->add_option("--camera", args->camera, "side | chase | below | above (render.camera)");
   cmd->add_flag("--quiet,-q", args->quiet, "No progress bar and no summary on stdout");
   cmd->callback([args, exit_code] { *exit_code = run_command(*args); });
 }

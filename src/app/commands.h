@@ -27,6 +27,9 @@ struct CommandRegistrar {
 // All registered commands in order (used by main).
 std::vector<RegisterFn> registered_commands();
 
+// "1280x720" into width and height; false on anything else.
+bool parse_size(const std::string& text, int* width, int* height);
+
 // Adds the repeatable `--set key.path=value` option to a subcommand.
 void add_set_option(CLI::App* cmd, std::vector<std::string>* sets);
 

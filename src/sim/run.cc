@@ -232,7 +232,11 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   std::ofstream log;
   if (!opt.out_dir.empty()) {
     fs::create_directories(opt.out_dir);
-    std::ofstream(opt.out_dir + "/scenario.yaml") << scenario_to_yaml(s);
+    // the resolved scenario names the model by its full path, so that the
+    // run directory can be re-rendered from anywhere
+    Scenario resolved = s;
+    if (s.plant.type == "mujoco") resolved.plant.model = fs::absolute(s.model_path()).string();
+    std::ofstream(opt.out_dir + "/scenario.yaml") << scenario_to_yaml(resolved);
     log.open(opt.out_dir + "/log.csv");
     if (!log) throw std::runtime_error("cannot write " + opt.out_dir + "/log.csv");
     log << log_csv_header();
