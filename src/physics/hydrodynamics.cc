@@ -27,11 +27,12 @@ SnamePose predict(const SnamePose& p, double dt) {
 }  // namespace
 
 Hydrodynamics::Hydrodynamics(VehicleParams params, std::shared_ptr<const ocean::WaveField> waves,
-                             double wave_update_period)
+                             double wave_update_period, double wave_scale)
     : params_(std::move(params)),
       waves_(std::move(waves)),
-      calm_(!waves_ || waves_->is_calm()),
-      period_(std::max(0.0, wave_update_period)) {
+      calm_(!waves_ || waves_->is_calm() || wave_scale == 0.0),
+      period_(std::max(0.0, wave_update_period)),
+      wave_scale_(wave_scale) {
   n_strips_ = static_cast<int>(params_.strip_x.size());
   point_x_ = params_.strip_x;
   point_z_.assign(n_strips_, params_.axis_z);
@@ -96,6 +97,15 @@ void Hydrodynamics::sample(double t, const SnamePose& pose,
   }
   for (int p : off_line_) {
     waves_->kinematics(t, &xe[p], nullptr, &de[p], 1, out->data() + p);
+  }
+  if (wave_scale_ != 1.0) {
+    for (ocean::PointKinematics& k : *out) {
+      k.eta *= wave_scale_;
+      k.u *= wave_scale_;
+      k.w *= wave_scale_;
+      k.du *= wave_scale_;
+      k.dw *= wave_scale_;
+    }
   }
 }
 

@@ -63,8 +63,10 @@ struct HydroLoads {
 class Hydrodynamics {
  public:
   // waves may be null (calm water).
+  // wave_scale multiplies the sampled kinematics (elevation, orbital
+  // velocity and acceleration): a smaller or larger copy of the same sea.
   Hydrodynamics(VehicleParams params, std::shared_ptr<const ocean::WaveField> waves,
-                double wave_update_period);
+                double wave_update_period, double wave_scale = 1.0);
 
   const VehicleParams& params() const { return params_; }
   const ocean::WaveField* waves() const { return waves_.get(); }
@@ -105,6 +107,7 @@ class Hydrodynamics {
   std::shared_ptr<const ocean::WaveField> waves_;
   bool calm_;
   double period_;
+  double wave_scale_;
   // Sample points, SNAME body frame.
   std::vector<double> point_x_, point_z_;
   int n_strips_;

@@ -18,6 +18,7 @@ IdentifiedModel identify_dive_model(const IdentifyOptions& opt) {
   cfg.timestep = opt.timestep;
   cfg.integrator = opt.integrator;
   cfg.wave_update_period = 0.0;
+  cfg.perturb = opt.perturb;
   // The fins are placed at their perturbed angle, not slewed there.
   cfg.limits.rate_limit = 1e6;
   MujocoPlant plant(cfg);

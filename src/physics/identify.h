@@ -9,6 +9,7 @@
 #include <string>
 
 #include "controllers/model/dive_model.h"
+#include "src/physics/vehicle_params.h"
 
 namespace auvdive::physics {
 
@@ -23,6 +24,7 @@ struct IdentifyOptions {
   std::uint64_t seed = 1;
   // Perturbation amplitudes: w [m/s], q [rad/s], z [m], theta [rad], fins [rad].
   double amp_w = 0.02, amp_q = 0.004, amp_z = 0.05, amp_theta = 0.01, amp_fin = 0.02;
+  VehiclePerturbation perturb;  // applied to the loaded model
 };
 
 struct IdentifiedModel {

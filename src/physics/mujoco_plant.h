@@ -47,7 +47,8 @@ struct MujocoPlantConfig {
   ActuatorLimits limits;                // servo deflection and slew limits
   VehiclePerturbation perturb;
   std::shared_ptr<const ocean::WaveField> waves;  // null: calm water
-  bool hydrodynamics = true;                      // false: MuJoCo alone (gravity, servos, thrust)
+  double wave_scale = 1.0;    // multiplies the waves' kinematics (and so their loads)
+  bool hydrodynamics = true;  // false: MuJoCo alone (gravity, servos, thrust)
 };
 
 class MujocoPlant final : public Plant {

@@ -22,6 +22,9 @@ physics::MujocoPlantConfig mujoco_plant_config(const Scenario& s,
   c.perturb.cg_x = s.perturb.cg_x;
   c.perturb.cg_z = s.perturb.cg_z;
   c.waves = std::move(waves);
+  // waves.load_scale scales the sea the vehicle feels (kinematics, so the
+  // loads follow); the rendered sea is the unscaled WaveField.
+  c.wave_scale = s.waves.load_scale;
   return c;
 }
 

@@ -1,8 +1,11 @@
 // The MuJoCo plant of a scenario: plant.model (resolved against the
 // scenario's directory), plant.timestep, plant.integrator,
 // plant.wave_update_period, vehicle.speed, the constraints' elevator limits
-// and slew rate (enforced by the servos), and perturb.* applied to the
-// loaded model. The sensors are the loop's, not the plant's.
+// and slew rate (enforced by the servos), waves.load_scale (scales the
+// wave kinematics the vehicle feels) and perturb.* applied to the loaded
+// model. The hull's Morison Cd and Cm are the MJCF's (hull_cross_flow_cd,
+// hull_inertia_cm), not waves.drag_coefficient / inertia_coefficient,
+// which are the paper plant's. The sensors are the loop's, not the plant's.
 #pragma once
 
 #include <memory>

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "src/model/paper_model.h"
+#include "src/physics/mujoco_plant.h"
 
 namespace auvdive::physics {
 namespace {
@@ -45,6 +46,28 @@ TEST(Identify, DolphinMatchesThePaperWithin25Percent) {
   EXPECT_LT(id.fit_residual_rms, 1e-4);
   // The operating point is (nearly) an equilibrium: the vehicle is trimmed.
   EXPECT_LT(id.drift.cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(Identify, LoweringTheCentreOfGravityStiffensPitchByWeightTimesShift) {
+  // M_theta = -W BG: moving the CG down by dz adds -W dz / I' to Ac(q, theta).
+  IdentifyOptions opt;
+  opt.model_path = kModel;
+  const IdentifiedModel base = identify_dive_model(opt);
+  opt.perturb.cg_z = 0.01;
+  const IdentifiedModel low = identify_dive_model(opt);
+  ModelPtr m = load_mjcf(kModel);
+  const VehicleParams p = load_vehicle_params(m.get(), kModel);
+  double mass = 0;
+  for (int b = 1; b < m->nbody; ++b) mass += m->body_mass[b];
+  // Pitch inertia about the origin, from MuJoCo's mass matrix at rest.
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  std::vector<mjtNum> M(m->nv * m->nv);
+  mj_fullM(m.get(), M.data(), d->qM);
+  const double inertia = M[p.dof_pitch * m->nv + p.dof_pitch];
+  const double expected = -mass * p.gravity * 0.01 / inertia;
+  EXPECT_NEAR(low.Ac(kPitchRate, kPitch) - base.Ac(kPitchRate, kPitch), expected,
+              0.1 * std::abs(expected));
 }
 
 TEST(Identify, RelativeErrorsSkipSmallEntries) {
