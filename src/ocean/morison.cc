@@ -50,6 +50,16 @@ double morison_strip_force(double diameter, double dx, double w_rel, double dw_f
   return (inertia + drag) * dx;
 }
 
+double submerged_fraction(double depth_below_surface, double radius) {
+  if (!(radius > 0.0)) return depth_below_surface > 0.0 ? 1.0 : 0.0;
+  const double h = depth_below_surface / radius;
+  if (h >= 1.0) return 1.0;
+  if (h <= -1.0) return 0.0;
+  // the segment below the surface subtends alpha = 2 acos(-h)
+  const double alpha = 2.0 * std::acos(-h);
+  return (alpha - std::sin(alpha)) / (2.0 * M_PI);
+}
+
 namespace {
 
 // The load with or without the waves' kinematics.
@@ -68,21 +78,23 @@ HullLoad strip_sum(const WaveField* waves, const HullStrips& strips, const Moris
   kin.assign(n, PointKinematics{});
   const double cp = std::cos(m.pitch), sp = std::sin(m.pitch);
   // The strips' earth positions and the water's motion there.
+  for (std::size_t j = 0; j < n; ++j) {
+    xe[j] = m.x + strips.x[j] * cp;
+    de[j] = m.depth - strips.x[j] * sp;
+  }
   if (waves && !waves->is_calm()) {
-    for (std::size_t j = 0; j < n; ++j) {
-      xe[j] = m.x + strips.x[j] * cp;
-      de[j] = m.depth - strips.x[j] * sp;
-    }
     waves->kinematics(t, xe.data(), nullptr, de.data(), static_cast<int>(n), kin.data());
   }
-  // Each strip's force along the body's z axis; M = -sum x dZ.
+  // Each strip's force along the body's z axis, on its wetted part;
+  // M = -sum x dZ.
   HullLoad load;
   for (std::size_t j = 0; j < n; ++j) {
     const double w_fluid = kin[j].u * sp + kin[j].w * cp;
     const double dw_fluid = kin[j].du * sp + kin[j].dw * cp;
     const double w_body = m.w - strips.x[j] * m.q;
-    const double dz =
-        morison_strip_force(strips.diameter[j], strips.dx[j], w_fluid - w_body, dw_fluid, c);
+    const double wetted = submerged_fraction(de[j] + kin[j].eta, 0.5 * strips.diameter[j]);
+    const double dz = wetted * morison_strip_force(strips.diameter[j], strips.dx[j],
+                                                   w_fluid - w_body, dw_fluid, c);
     load.heave_force += dz;
     load.pitch_moment -= strips.x[j] * dz;
   }

@@ -54,12 +54,19 @@ struct HullLoad {
   double pitch_moment = 0;  // M, nose-up + [N m]; M = -sum(x dZ)
 };
 
+// The fraction of a circular section of `radius` under water when its
+// centre is `depth_below_surface` below the local free surface:
+// (alpha - sin alpha) / (2 pi), alpha = 2 acos(-h/r); 1 below, 0 above.
+double submerged_fraction(double depth_below_surface, double radius);
+
 // Heave force and pitch moment from waves on the whole hull at time t.
 // Strip j sits at earth x = m.x + x_j cos(pitch), depth m.depth - x_j
 // sin(pitch), y = 0; the fluid velocity and acceleration are projected on
 // the body's z axis (sin(pitch), cos(pitch)) in (x, down) and the body's
-// velocity there is w - x_j q. Throws std::invalid_argument if the strip
-// arrays differ in length.
+// velocity there is w - x_j q. A strip that breaks the local surface
+// (depth + eta < D/2) carries its submerged_fraction of the load (a
+// first-order near-surface correction; 1 for a submerged hull). Throws
+// std::invalid_argument if the strip arrays differ in length.
 HullLoad morison_hull_load(const WaveField& waves, const HullStrips& strips,
                            const MorisonCoefficients& c, const HullMotion& m, double t);
 

@@ -196,6 +196,33 @@ TEST(MorisonTest, IrregularSeaLoadVarianceMatchesTheComponentSum) {
               std::sqrt(sz / n), std::sqrt(var_z), std::sqrt(sm / n), std::sqrt(var_m));
 }
 
+// The wetted fraction of a circle: half at the centre, the segment area
+// r^2 (alpha - sin alpha) / 2 in between, smooth through the surface.
+TEST(MorisonTest, SubmergedFractionOfASection) {
+  EXPECT_EQ(submerged_fraction(1.0, 0.5), 1.0);
+  EXPECT_EQ(submerged_fraction(-0.6, 0.5), 0.0);
+  EXPECT_NEAR(submerged_fraction(0.0, 0.5), 0.5, 1e-15);
+  EXPECT_NEAR(submerged_fraction(0.25, 0.5) + submerged_fraction(-0.25, 0.5), 1.0, 1e-15);
+  // centre half a radius under: the dry cap subtends 2 acos(1/2) = 2 pi / 3
+  const double cap = 2 * M_PI / 3;
+  EXPECT_NEAR(submerged_fraction(0.25, 0.5), 1 - (cap - std::sin(cap)) / (2 * M_PI), 1e-12);
+  EXPECT_NEAR(submerged_fraction(0.5 - 1e-9, 0.5), 1.0, 1e-12);
+}
+
+// A hull lifted clear of the water feels nothing; one half out, half.
+TEST(MorisonTest, HullAboveTheSurfaceFeelsNoLoad) {
+  const HullStrips s = make_hull_strips(5.94, 0.99, 16);
+  HullMotion m;
+  m.depth = -1.0;
+  m.w = 0.5;
+  EXPECT_EQ(morison_hull_load(*WaveField::calm(), s, {0.65, 1.95}, m, 0.0).heave_force, 0.0);
+  m.depth = 0.0;
+  const double half = morison_hull_load(*WaveField::calm(), s, {0.65, 1.95}, m, 0.0).heave_force;
+  m.depth = 3.0;
+  const double full = morison_hull_load(*WaveField::calm(), s, {0.65, 1.95}, m, 0.0).heave_force;
+  EXPECT_NEAR(half / full, 0.5, 1e-12);
+}
+
 TEST(MorisonTest, MismatchedStripsAreRejected) {
   HullStrips s = make_hull_strips(5.94, 0.99, 4);
   s.dx.pop_back();
