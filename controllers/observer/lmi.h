@@ -44,6 +44,8 @@
 // - The check: the returned unscaled LMI matrix M is equilibrated by the
 //   diagonal congruence S M S, S = diag(1/sqrt|M_ii|) (same inertia), and its
 //   largest eigenvalue must be negative (lmi_max_eigenvalue).
+// - Search box (scaled units): eps <= p_bound / Lg^2 (implied anyway by
+//   -P + eps Lg^2 I < 0) and gamma <= 1e6; t >= -2 p_bound.
 // - Normalization: the scaled P is bounded, P_s <= p_bound I. With the
 //   paper's D (D1 = D2) the ROSO gain G = I cancels the disturbance
 //   exactly, so the infimum of gamma is 0 and is approached only as P grows

@@ -1,9 +1,11 @@
 #include "controllers/observer/sdp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
 #include <sstream>
+#include <vector>
 
 extern "C" {
 #include <declarations.h>
