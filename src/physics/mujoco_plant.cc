@@ -74,8 +74,8 @@ MujocoPlant::MujocoPlant(const MujocoPlantConfig& config)
   data_.reset(mj_makeData(m));
   if (!data_) throw std::invalid_argument(config.model_path + ": MuJoCo could not allocate data");
   mj_setConst(m, data_.get());
-  hydro_ =
-      std::make_unique<Hydrodynamics>(std::move(params), config.waves, config.wave_update_period);
+  hydro_ = std::make_unique<Hydrodynamics>(std::move(params), config.waves,
+                                           config.wave_update_period, config.wave_scale);
   if (config.hydrodynamics) registration_ = std::make_unique<PassiveRegistration>(m, hydro_.get());
   reset(Vector4::Zero());
 }

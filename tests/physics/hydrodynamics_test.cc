@@ -148,6 +148,26 @@ TEST(WaveLoad, MatchesTheOceanModulesMorisonWaveLoad) {
   EXPECT_LT(max_err, 1e-6 * max_load);
 }
 
+TEST(WaveLoad, WaveScaleScalesTheSeaTheVehicleFeels) {
+  // Held still and deep, the waves' load is Morison inertia (linear in the
+  // kinematics) plus a drag change (quadratic, small): half the sea gives
+  // very nearly half the load; zero gives calm water.
+  const auto waves = sea_state_3(M_PI / 4);
+  Hydrodynamics full(dolphin(), waves, 0.0), half(dolphin(), waves, 0.0, 0.5),
+      none(dolphin(), waves, 0.0, 0.0);
+  const double fins[2] = {0, 0};
+  double sum_full = 0, sum_half = 0;
+  for (int i = 0; i < 100; ++i) {
+    SnamePose pose;
+    pose.depth = 6.0;
+    const double t = 0.5 * i;
+    sum_full += std::abs(full.loads(t, pose, fins).wave_heave_force);
+    sum_half += std::abs(half.loads(t, pose, fins).wave_heave_force);
+    EXPECT_EQ(none.loads(t, pose, fins).wave_heave_force, 0.0);
+  }
+  EXPECT_NEAR(sum_half / sum_full, 0.5, 0.02);
+}
+
 TEST(StillWater, CalmLoadsHaveNoWavePartAndDampHeave) {
   const VehicleParams p = dolphin();
   Hydrodynamics hydro(p, ocean::WaveField::calm(), 0.02);
