@@ -68,6 +68,21 @@ std::unique_ptr<Observer> make_loop_observer(const Scenario& s, const std::strin
   return make_observer(c);
 }
 
+// The settings PC-NMOL and NPC share (the same cost, weights and bounds),
+// so that the two differ only in their prediction model.
+template <typename Config>
+void set_predictive_settings(const Scenario& s, Config* c) {
+  c->model = controller_model(s);
+  c->horizon = s.controller.horizon;
+  c->control_horizon = s.controller.control_horizon;
+  c->output_weight = s.controller.output_weight;
+  c->input_weight = s.controller.input_weight;
+  c->soft_penalty = s.controller.soft_penalty;
+  c->actuator = actuator_limits(s);
+  c->outputs = output_limits(s);
+  c->period = s.controller.period;
+}
+
 std::unique_ptr<Controller> make_controller(const Scenario& s) {
   if (s.controller.type == "pid") {
     PidConfig c;
@@ -83,33 +98,17 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
   }
   if (s.controller.type == "pc-nmol") {
     PcNmolConfig c;
-    c.model = controller_model(s);
-    c.horizon = s.controller.horizon;
-    c.control_horizon = s.controller.control_horizon;
-    c.output_weight = s.controller.output_weight;
-    c.input_weight = s.controller.input_weight;
+    set_predictive_settings(s, &c);
     parse_qp_solver(s.controller.qp_solver.c_str(), &c.qp_solver);
     parse_linearization(s.controller.linearization.c_str(), &c.linearization);
     c.hildreth_max_iterations = s.controller.hildreth_max_iterations;
     c.hildreth_tolerance = s.controller.hildreth_tolerance;
-    c.soft_penalty = s.controller.soft_penalty;
-    c.actuator = actuator_limits(s);
-    c.outputs = output_limits(s);
-    c.period = s.controller.period;
     return std::make_unique<PcNmolController>(std::move(c));
   }
   if (s.controller.type == "npc") {
     // The PC-NMOL cost, weights and bounds; the full model for prediction.
     NpcConfig c;
-    c.model = controller_model(s);
-    c.horizon = s.controller.horizon;
-    c.control_horizon = s.controller.control_horizon;
-    c.output_weight = s.controller.output_weight;
-    c.input_weight = s.controller.input_weight;
-    c.soft_penalty = s.controller.soft_penalty;
-    c.actuator = actuator_limits(s);
-    c.outputs = output_limits(s);
-    c.period = s.controller.period;
+    set_predictive_settings(s, &c);
     c.max_iterations = s.controller.npc.max_iterations;
     c.max_time = s.controller.npc.max_time;
     c.tolerance = s.controller.npc.tolerance;
