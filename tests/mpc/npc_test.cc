@@ -24,9 +24,13 @@ const ReferenceFn& depth_step() {
   return ref;
 }
 
+// No time limit: a loaded machine must not change what a test sees (a
+// step takes about 0.3 ms, but preemption has been seen to stretch one
+// past the default 50 ms).
 NpcConfig npc_config(const DiveModel& model) {
   NpcConfig c;
   c.model = model;
+  c.max_time = 0.0;
   return c;
 }
 
@@ -108,11 +112,9 @@ TEST(NpcTest, WithoutNonlinearityAgreesWithPcNmol) {
   // g = 0: PC-NMOL's condensed prediction is exact, so both controllers
   // minimize the same convex QP with the same (soft) rows. The first moves
   // must agree to 1e-7 rad (1e-5 of the 8.7e-3 rad move limit; they agree
-  // to about 1e-11 at the default ftol_rel = 1e-6). No time limit, so the
-  // outcome does not depend on the machine.
+  // to about 1e-11 at the default ftol_rel = 1e-6).
   const DiveModel linear = paper_model().without_nonlinearity();
-  NpcConfig nc = npc_config(linear);
-  nc.max_time = 0.0;
+  const NpcConfig nc = npc_config(linear);
   int constrained = 0, soft = 0;
   for (const Case& c : dive_states()) {
     NpcController npc(nc);
