@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace auvdive {
@@ -25,12 +26,14 @@ void HildrethSolver::reserve(int n, int m) {
   if (m > norm2_.size()) {
     norm2_.resize(m);
     lambda_.resize(m);
+    cap_.resize(m);
     working_.reserve(m);
   }
 }
 
 void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
-  check_qp_problem(p);
+  check_qp_shape(p);
+  if (!p.gamma.allFinite()) throw std::invalid_argument("hildreth: gamma is not finite");
   const int n = static_cast<int>(p.E.rows());
   const int m = static_cast<int>(p.M.rows());
   reserve(n, m);
@@ -38,7 +41,7 @@ void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
   // Factor E = L L'.
   L_ = p.E;
   if (!cholesky_in_place(L_)) {
-    throw std::invalid_argument("hildreth: E is not positive definite");
+    throw std::invalid_argument("hildreth: E is not positive definite (or not finite)");
   }
   // Forward substitution with L, in place on a column.
   auto forward = [&](Eigen::Ref<Eigen::VectorXd> v) {
@@ -55,16 +58,23 @@ void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
     W_.col(i) = p.M.row(i).transpose();
     forward(W_.col(i));
     norm2_[i] = W_.col(i).squaredNorm();
+    if (!std::isfinite(norm2_[i])) throw std::invalid_argument("hildreth: M is not finite");
     largest_norm2 = std::max(largest_norm2, norm2_[i]);
   }
+  // The box of each multiplier: [0, rho] for soft rows, [0, inf) for hard.
+  const double rho = p.soft_penalty;
+  for (int i = 0; i < m; ++i) {
+    cap_[i] = is_soft_row(p, i) ? rho : std::numeric_limits<double>::infinity();
+  }
   // Rows with no (numerical) dependence on x are skipped; if their bound
-  // fails, no x satisfies them.
+  // fails, no x satisfies a hard one, and a soft one is charged rho.
   const double zero_row = 1e-24 * std::max(largest_norm2, 1e-300);
   bool contradiction = false;
   for (int i = 0; i < m; ++i) {
     if (norm2_[i] <= zero_row) {
       norm2_[i] = 0.0;
-      if (p.gamma[i] < -1e-12 * (1.0 + std::abs(p.gamma[i]))) contradiction = true;
+      const bool fails = p.gamma[i] < -1e-12 * (1.0 + std::abs(p.gamma[i]));
+      if (fails && !is_soft_row(p, i)) contradiction = true;
     }
   }
 
@@ -72,10 +82,11 @@ void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
   // at the given multipliers (clipped to lambda >= 0) and their x~.
   xt_ = -p.F;
   forward(xt_);
+  if (!xt_.allFinite()) throw std::invalid_argument("hildreth: F is not finite");
   lambda_.head(m).setZero();
   if (p.dual_start != nullptr && p.dual_start->size() == m && p.dual_start->allFinite()) {
     for (int i = 0; i < m; ++i) {
-      const double start = (*p.dual_start)[i];
+      const double start = std::min((*p.dual_start)[i], cap_[i]);
       if (start > 0.0 && norm2_[i] > 0.0) {
         lambda_[i] = start;
         xt_ -= start * W_.col(i);
@@ -96,7 +107,7 @@ void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
       if (norm2_[i] == 0.0) continue;
       const double* w = &W_(0, i);
       const double slack = p.gamma[i] - dot_n(w, xt_.data(), n);
-      const double updated = std::max(0.0, lambda_[i] - slack / norm2_[i]);
+      const double updated = std::clamp(lambda_[i] - slack / norm2_[i], 0.0, cap_[i]);
       const double change = updated - lambda_[i];
       if (change != 0.0) {
         double* xt = xt_.data();
@@ -129,9 +140,13 @@ void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
     for (int k = j + 1; k < n; ++k) s -= L_(k, j) * res->x[k];
     res->x[j] = s / L_(j, j);
   }
+  // Soft zero rows whose bound fails carry rho (they do not move x).
+  for (int i = 0; i < m; ++i) {
+    if (norm2_[i] == 0.0 && is_soft_row(p, i) && p.gamma[i] < 0.0) lambda_[i] = rho;
+  }
   res->multipliers = lambda_.head(m);
   res->iterations = iterations;
-  res->max_violation = max_constraint_violation(p, res->x);
+  res->max_violation = max_constraint_violation(p, res->x, &res->soft_violation);
   if (contradiction) {
     res->status = QpStatus::kInfeasible;
   } else {

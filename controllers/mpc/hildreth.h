@@ -13,12 +13,15 @@
 // It starts from lambda = 0 (the unconstrained minimum), or from
 // QpProblem::dual_start when given (a warm start from the previous sample).
 //
+// Soft rows (exact L1 penalty rho, see qp.h) only change the coordinate
+// update: lambda_i is clipped to [0, rho] instead of [0, inf).
+//
 // Sweeps alternate between all rows and the working set (rows with
 // lambda_i > 0), so inactive rows are only checked once the active ones
 // have settled. Convergence: a full sweep in which no coordinate moves x~
 // by more than tolerance * max(1, |x~|). At the cap the result is
 // `approximate` with its true largest violation; rows with M_i = 0 are
-// skipped (and make the problem `infeasible` when gamma_i < 0).
+// skipped (and make the problem `infeasible` when hard with gamma_i < 0).
 #pragma once
 
 #include <vector>
@@ -44,6 +47,7 @@ class HildrethSolver final : public QpSolver {
   Eigen::MatrixXd W_;       // n x capacity: column i is w_i = L^-1 M_i'
   Eigen::VectorXd norm2_;   // |w_i|^2 = H_ii
   Eigen::VectorXd lambda_;  // dual iterate
+  Eigen::VectorXd cap_;     // upper end of each multiplier's box (rho or inf)
   Eigen::VectorXd xt_;      // x~ = L' x
   std::vector<int> working_;
 };

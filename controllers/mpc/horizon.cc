@@ -55,7 +55,7 @@ int num_input_rows(const HorizonSpec& s) {
   return 8 * s.control_horizon;
 }
 
-void input_constraint_matrix(const HorizonSpec& s, Eigen::Ref<RowMatrixXd> M) {
+void input_constraint_matrix(const HorizonSpec& s, Eigen::Ref<Eigen::MatrixXd> M) {
   M.setZero();
   for (int i = 0; i < s.control_horizon; ++i) {
     for (int e = 0; e < 2; ++e) {

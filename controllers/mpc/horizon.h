@@ -50,7 +50,7 @@ void stack_output_bounds(const HorizonSpec& spec, Eigen::Ref<Eigen::VectorXd> y_
 //   u_e <= limit_e,  -u_e <= limit_e,  du_e <= move_limit,  -du_e <= move_limit
 // for e = bow, stern. M depends on Nu only; gamma on u(k-1).
 int num_input_rows(const HorizonSpec& spec);
-void input_constraint_matrix(const HorizonSpec& spec, Eigen::Ref<RowMatrixXd> M);
+void input_constraint_matrix(const HorizonSpec& spec, Eigen::Ref<Eigen::MatrixXd> M);
 void input_constraint_bounds(const HorizonSpec& spec, const Vector2& u_prev,
                              Eigen::Ref<Eigen::VectorXd> gamma);
 

@@ -13,16 +13,8 @@ namespace {
 // backend's own feasibility tolerance.
 constexpr double kRowTolerance = 1e-9;
 // An output violation above this (m or rad) after an optimal QP means the
-// slack was used: the step is `soft`.
+// output bounds were relaxed: the step is `soft`.
 constexpr double kSoftThreshold = 1e-6;
-// Quadratic weight of each output slack, relative to soft_penalty: the
-// quadratic term outweighs the linear one above a violation of 1e-4 (m or
-// rad). Any positive value keeps E positive definite without changing the
-// exactness of the linear penalty (which depends on soft_penalty only); a
-// large one keeps the output rows' normals apart from the shared slack
-// direction, which Hildreth's coordinate sweeps need to converge (with a
-// weight of the order of E's own entries every closed-loop QP hits the cap).
-constexpr double kSlackQuadraticPerPenalty = 1e4;
 
 }  // namespace
 
@@ -72,33 +64,28 @@ PcNmolController::PcNmolController(PcNmolConfig config)
   // Size every buffer once.
   const int Np = spec_.horizon, Nu = spec_.control_horizon;
   num_moves_ = 2 * Nu;
-  num_vars_ = num_moves_ + 2;
   num_input_rows_ = num_input_rows(spec_);
-  const int max_rows = num_input_rows_ + 4 * Np + 2;
+  const int max_rows = num_input_rows_ + 4 * Np;
   pred_.resize(Np, Nu);
   free_.setZero(2 * Np);
   y_ref_.setZero(2 * Np);
   y_min_.resize(2 * Np);
   y_max_.resize(2 * Np);
   stack_output_bounds(spec_, y_min_, y_max_);
-  E_.setZero(num_vars_, num_vars_);
-  F_.setZero(num_vars_);
+  E_.setZero(num_moves_, num_moves_);
+  F_.setZero(num_moves_);
   chol_.setZero(num_moves_, num_moves_);
-  M_.setZero(max_rows, num_vars_);
+  M_.setZero(max_rows, num_moves_);
   gamma_.setZero(max_rows);
   eta_.setZero(num_moves_);
   row_values_.setZero(max_rows);
+  row_norm2_.setZero(2 * Np);
   plan_.setZero(num_moves_);
-  qp_result_.x.setZero(num_vars_);
+  qp_result_.x.setZero(num_moves_);
   qp_result_.multipliers.setZero(max_rows);
 
-  // The parts that never change: deflection and rate rows, slack cost.
-  input_constraint_matrix(spec_, M_.block(0, 0, num_input_rows_, num_moves_));
-  slack_weight_ = kSlackQuadraticPerPenalty * cfg_.soft_penalty;
-  for (int c = 0; c < 2; ++c) {
-    E_(num_moves_ + c, num_moves_ + c) = slack_weight_;
-    F_[num_moves_ + c] = cfg_.soft_penalty;
-  }
+  // The part that never changes: the deflection and rate rows.
+  input_constraint_matrix(spec_, M_.topRows(num_input_rows_));
   reset();
 }
 
@@ -113,64 +100,63 @@ void PcNmolController::reset() {
 }
 
 QpProblem PcNmolController::last_qp() const {
-  return QpProblem{E_, F_, M_.topRows(rows_), gamma_.head(rows_)};
+  QpProblem p{E_, F_, M_.topRows(rows_), gamma_.head(rows_)};
+  p.soft_begin = std::min(num_input_rows_, rows_);
+  p.soft_end = rows_;
+  p.soft_penalty = cfg_.soft_penalty;
+  return p;
 }
 
 QpProblem PcNmolController::last_hard_qp() const {
-  const int rows = std::max(0, rows_ - 2);
-  return QpProblem{E_.topLeftCorner(num_moves_, num_moves_), F_.head(num_moves_),
-                   M_.topLeftCorner(rows, num_moves_), gamma_.head(rows)};
+  return QpProblem{E_, F_, M_.topRows(rows_), gamma_.head(rows_)};
 }
 
 void PcNmolController::build_output_rows() {
   const Eigen::MatrixXd& Theta = pred_.Theta;
-  const int nm = num_moves_, n = num_vars_;
-  const Eigen::Index stride = Theta.rows();  // column-major: Theta(k, j) = data[k + j stride]
-  // A row of Theta counts as zero when it is negligible next to the whole
-  // matrix (no row is ever divided by, but Hildreth skips such rows too).
-  const double zero_row = 1e-24 * std::max(Theta.squaredNorm(), 1e-300);
+  const int outputs = spec_.num_outputs(), nm = num_moves_;
+  // Squared row norms of Theta, column by column. A row counts as zero when
+  // it is negligible next to the whole matrix (no row is ever divided by,
+  // but Hildreth skips such rows too).
+  row_norm2_ = Theta.col(0).cwiseAbs2();
+  for (int j = 1; j < nm; ++j) row_norm2_ += Theta.col(j).cwiseAbs2();
+  const double zero_row = 1e-24 * std::max(row_norm2_.sum(), 1e-300);
+  // Rows from `first` on are all nonzero (here: every step but the first).
+  int first = outputs;
+  while (first > 0 && row_norm2_[first - 1] > zero_row) --first;
 
+  // Rows before `first`, one at a time: a zero row is dropped when its
+  // bound holds and kept (only the penalty can meet it) when it does not.
   int r = num_input_rows_;
-  for (int k = 0; k < spec_.num_outputs(); ++k) {
-    const int channel = k % 2;  // 0 depth, 1 pitch
-    const double* theta = Theta.data() + k;
-    double norm2 = 0.0;
-    for (int j = 0; j < nm; ++j) norm2 += theta[j * stride] * theta[j * stride];
-    const bool zero = norm2 <= zero_row;
-    const double upper = y_max_[k] - free_[k];  // Theta_k dU <= upper
-    const double lower = free_[k] - y_min_[k];  // -Theta_k dU <= lower
+  for (int k = 0; k < first; ++k) {
+    const bool zero = row_norm2_[k] <= zero_row;
     for (int side = 0; side < 2; ++side) {
-      const double bound = side == 0 ? upper : lower;
-      if (zero && bound >= 0.0) continue;  // always met: drop
+      const double bound = side == 0 ? y_max_[k] - free_[k] : free_[k] - y_min_[k];
+      if (zero && bound >= 0.0) continue;
       const double sign = zero ? 0.0 : (side == 0 ? 1.0 : -1.0);
-      double* row = M_.data() + static_cast<Eigen::Index>(r) * n;  // row-major
-      for (int j = 0; j < nm; ++j) row[j] = sign * theta[j * stride];
-      row[nm + channel] = -1.0;
-      row[nm + 1 - channel] = 0.0;
+      for (int j = 0; j < nm; ++j) M_(r, j) = sign * Theta(k, j);
       gamma_[r] = bound;
       ++r;
     }
   }
-  // The slack rows -s_c <= 0 close the list.
-  for (int c = 0; c < 2; ++c) {
-    M_.row(r).setZero();
-    M_(r, nm + c) = -1.0;
-    gamma_[r] = 0.0;
-    ++r;
-  }
+  // The rest as two blocks: Theta dU <= y_max - free, then -Theta dU <= free - y_min.
+  const int count = outputs - first;
+  M_.block(r, 0, count, nm) = Theta.bottomRows(count);
+  gamma_.segment(r, count) = y_max_.tail(count) - free_.tail(count);
+  r += count;
+  M_.block(r, 0, count, nm) = -Theta.bottomRows(count);
+  gamma_.segment(r, count) = free_.tail(count) - y_min_.tail(count);
+  r += count;
   rows_ = r;
 }
 
 void PcNmolController::plan_violations(const Eigen::Ref<const Eigen::VectorXd>& dU,
                                        double* input_violation, double* output_violation) {
-  // Row values of the dU part (the slack columns left out), in one product.
-  const int rows = rows_ - 2;
-  row_values_.head(rows).noalias() = M_.topLeftCorner(rows, num_moves_) * dU;
-  row_values_.head(rows) -= gamma_.head(rows);
+  // Every row's M dU - gamma in one product.
+  constraint_residual(M_.topRows(rows_), dU.data(), gamma_.head(rows_), row_values_.head(rows_));
   *input_violation = std::max(0.0, row_values_.head(num_input_rows_).maxCoeff());
   *output_violation =
-      rows > num_input_rows_
-          ? std::max(0.0, row_values_.segment(num_input_rows_, rows - num_input_rows_).maxCoeff())
+      rows_ > num_input_rows_
+          ? std::max(0.0, row_values_.segment(num_input_rows_, rows_ - num_input_rows_).maxCoeff())
           : 0.0;
 }
 
@@ -245,7 +231,7 @@ ControlOutput PcNmolController::step(const ControlInput& in) {
   build_output_rows();
 
   // 5. The unconstrained optimum eta = -E^-1 F, if it meets every bound.
-  chol_ = E_.topLeftCorner(num_moves_, num_moves_);
+  chol_ = E_;
   cholesky_in_place(chol_);               // positive definite: input_weight > 0
   for (int j = 0; j < num_moves_; ++j) {  // L y = -F
     double s = -F_[j];
@@ -260,7 +246,7 @@ ControlOutput PcNmolController::step(const ControlInput& in) {
   double input_violation = 0.0, output_violation = 0.0;
   plan_violations(eta_, &input_violation, &output_violation);
   bool unconstrained_ok = true;
-  for (int row = 0; row < rows_ - 2 && unconstrained_ok; ++row) {
+  for (int row = 0; row < rows_ && unconstrained_ok; ++row) {
     unconstrained_ok = row_values_[row] <= kRowTolerance * (1.0 + std::abs(gamma_[row]));
   }
 
@@ -269,7 +255,7 @@ ControlOutput PcNmolController::step(const ControlInput& in) {
     plan_ = eta_;
     out.status = SolveStatus::kUnconstrained;
   } else {
-    // 6. One QP with soft output bounds, warm-started (Hildreth) from the
+    // 6. One QP with soft output rows, warm-started (Hildreth) from the
     //    previous sample's multipliers when that sample had the same rows.
     QpProblem qp = last_qp();
     if (cfg_.hildreth_warm_start && previous_qp && previous_rows == rows_) {
@@ -278,7 +264,7 @@ ControlOutput PcNmolController::step(const ControlInput& in) {
     }
     solver_->solve(qp, &qp_result_);
     qp_solved_ = true;
-    plan_ = qp_result_.x.head(num_moves_);
+    plan_ = qp_result_.x;
     out.iterations = qp_result_.iterations;
     plan_violations(plan_, &input_violation, &output_violation);
     switch (qp_result_.status) {

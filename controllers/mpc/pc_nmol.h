@@ -11,24 +11,26 @@
 //   5. apply the first move, u(k) = u(k-1) + du(k).
 //
 // The QP. Deflection and rate bounds are hard. Output bounds (depth in
-// [depth_min, depth_max], |pitch| <= pitch_limit over the Np steps) are soft:
-// one slack per output channel, s = [s_depth, s_pitch] >= 0, enters every
-// output row of its channel, and costs soft_penalty * (s_depth + s_pitch)
-// plus a small quadratic term that keeps E positive definite. The linear
-// (exact) penalty makes s = 0 the solution whenever the hard problem is
-// feasible and soft_penalty exceeds the sum of the hard problem's output
-// multipliers of each channel (tests/mpc/pc_nmol_test.cc checks this on
-// the paper's closed loop). Variables [dU (2 Nu); s_depth; s_pitch]; rows
-// in the order
+// [depth_min, depth_max], |pitch| <= pitch_limit over the Np steps) are soft
+// rows with the exact (L1) penalty soft_penalty (qp.h): one implicit slack
+// per output row, costing soft_penalty per metre or radian of violation.
+// The penalty is exact: the soft solution is the hard one whenever the hard
+// problem is feasible and soft_penalty exceeds its largest output
+// multiplier (tests/mpc/pc_nmol_test.cc checks this on the paper's closed
+// loop, where the largest is about 1e2 against the default 1e4). Variables
+// dU (2 Nu); rows in the order
 //
-//   8 Nu deflection and rate rows      (horizon.h order; slack coefficient 0)
-//   output rows                        +-Theta_r dU - s_c <= bound - free_r
-//   2 slack rows                       -s_c <= 0
+//   8 Nu deflection and rate rows      (horizon.h order; hard)
+//   output rows (soft):
+//     rows of Theta up to the last zero one, each as Theta_r dU <=
+//       y_max_r - free_r and -Theta_r dU <= free_r - y_min_r
+//     then the remaining rows r0..2Np-1 as two blocks: Theta dU <=
+//       y_max - free, then -Theta dU <= free - y_min
 //
 // Because CB = 0 the first step's output rows have Theta_r = 0: such a row
-// is dropped when its bound holds; when it does not, it is kept (only its
-// slack can meet it), which makes the hard problem infeasible and the soft
-// one `soft`. Nothing divides by a zero row.
+// is dropped when its bound holds; when it does not, it is kept (nothing
+// can meet it), which makes the hard problem infeasible and the soft one
+// `soft` with that row charged. Nothing divides by a zero row.
 //
 // Status of a step (ControlOutput): kUnconstrained (no QP), kOptimal (QP,
 // no slack), kSoft (QP, output bounds relaxed; max_violation is the largest
@@ -65,7 +67,7 @@ struct PcNmolConfig {
   // Start Hildreth from the previous sample's multipliers (when that sample
   // solved a QP with the same rows) instead of from zero.
   bool hildreth_warm_start = true;
-  double soft_penalty = 1e4;  // exact penalty per unit of output slack
+  double soft_penalty = 1e4;  // exact L1 penalty per m or rad of output violation
   ActuatorLimits actuator;
   OutputLimits outputs;
   double period = 0.1;  // Ts [s]
@@ -95,10 +97,10 @@ class PcNmolController final : public Controller {
   // The free response Psi x + Gamma u(k-1) + offset and the stacked reference.
   const Eigen::VectorXd& free_response() const { return free_; }
   const Eigen::VectorXd& stacked_reference() const { return y_ref_; }
-  // The soft QP (variables [dU; s_depth; s_pitch]) as laid out above.
+  // The QP of the last step as laid out above (soft output rows).
   QpProblem last_qp() const;
-  // The paper's hard QP of the same step: dU only, the slack rows and
-  // columns removed (zero rows whose bound fails are kept).
+  // The paper's hard QP of the same step: the same rows, all hard (zero
+  // rows whose bound fails make it infeasible).
   QpProblem last_hard_qp() const;
   // Whether the last step needed the QP (false: unconstrained, infeasible or fallback).
   bool last_step_solved_qp() const { return qp_solved_; }
@@ -109,10 +111,10 @@ class PcNmolController final : public Controller {
   int num_rows() const { return rows_; }
 
  private:
-  // Fills the output rows from Theta and the free response, then the slack rows.
+  // Fills the output rows from Theta and the free response.
   void build_output_rows();
   // Largest violation of the plan dU: of the hard rows and of the output rows.
-  // (Leaves M dU - gamma of the hard rows in row_values_.)
+  // (Leaves M dU - gamma of every row in row_values_.)
   void plan_violations(const Eigen::Ref<const Eigen::VectorXd>& dU, double* input_violation,
                        double* output_violation);
   ControlOutput fallback(const ControlInput& in);
@@ -121,20 +123,19 @@ class PcNmolController final : public Controller {
   HorizonSpec spec_;
   std::unique_ptr<QpSolver> solver_;
   int num_moves_ = 0;       // 2 Nu
-  int num_vars_ = 0;        // 2 Nu + 2
   int num_input_rows_ = 0;  // 8 Nu
-  double slack_weight_ = 0.0;
 
   // Per-step buffers, sized once in the constructor.
   CondensedPrediction pred_;
   Eigen::VectorXd free_, y_ref_, y_min_, y_max_;
-  Eigen::MatrixXd E_;           // (2 Nu + 2)^2, the dU block is 2 (Q Theta'Theta + R)
-  Eigen::VectorXd F_;           // 2 Nu + 2
-  Eigen::MatrixXd chol_;        // factor of the dU block, for the unconstrained optimum
-  RowMatrixXd M_;               // rows at capacity, num_vars_ columns
+  Eigen::MatrixXd E_;           // 2 (Q Theta'Theta + R), 2 Nu square
+  Eigen::VectorXd F_;           // 2 Q Theta' (free - ref)
+  Eigen::MatrixXd chol_;        // factor of E, for the unconstrained optimum
+  Eigen::MatrixXd M_;           // rows at capacity, 2 Nu columns
   Eigen::VectorXd gamma_;       // capacity
   Eigen::VectorXd eta_;         // unconstrained optimum
-  Eigen::VectorXd row_values_;  // M dU - gamma of the hard rows (capacity)
+  Eigen::VectorXd row_values_;  // M dU - gamma (capacity)
+  Eigen::VectorXd row_norm2_;   // squared row norms of Theta
   Eigen::VectorXd plan_;        // dU of the last step
   QpResult qp_result_;
   int rows_ = 0;  // rows of the last QP

@@ -33,14 +33,14 @@ void condense_prediction(const AffineStep& step, const Matrix42& B, const Matrix
     power = power * step.A;  // C Ab^{i+1}
     out->Psi.block<2, 4>(2 * i, 0) = power;
   }
-  // Theta's blocks are shifted copies of Gamma's: block (i, j) = S_{i-j+1}.
+  // Theta's blocks are shifted copies of Gamma's, block (i, j) = S_{i-j+1}:
+  // column 2j + e is Gamma's column e moved down by 2j rows.
+  const int rows = 2 * Np;
   for (int j = 0; j < Nu; ++j) {
-    for (int i = 0; i < Np; ++i) {
-      if (i >= j) {
-        out->Theta.block<2, 2>(2 * i, 2 * j) = out->Gamma.block<2, 2>(2 * (i - j), 0);
-      } else {
-        out->Theta.block<2, 2>(2 * i, 2 * j).setZero();
-      }
+    for (int e = 0; e < 2; ++e) {
+      auto column = out->Theta.col(2 * j + e);
+      column.head(2 * j).setZero();
+      column.tail(rows - 2 * j) = out->Gamma.col(e).head(rows - 2 * j);
     }
   }
 }

@@ -65,12 +65,20 @@ KktResiduals kkt_residuals(const QpProblem& p, const QpResult& r) {
   // Stationarity: E x + F + M' lambda = 0.
   const Eigen::VectorXd grad = p.E * r.x + p.F + p.M.transpose() * r.multipliers;
   k.stationarity = n > 0 ? grad.cwiseAbs().maxCoeff() : 0.0;
-  // Primal feasibility, dual feasibility and complementarity, row by row.
+  // Feasibility and complementarity, row by row.
   for (Eigen::Index i = 0; i < m; ++i) {
     const double slack = p.gamma[i] - p.M.row(i).dot(r.x);
-    k.primal = std::max(k.primal, -slack);
-    k.dual = std::max(k.dual, -r.multipliers[i]);
-    k.complementarity = std::max(k.complementarity, std::abs(r.multipliers[i] * slack));
+    const double lambda = r.multipliers[i];
+    k.dual = std::max(k.dual, -lambda);
+    if (is_soft_row(p, static_cast<int>(i))) {
+      k.dual = std::max(k.dual, lambda - p.soft_penalty);
+      k.complementarity = std::max(k.complementarity, lambda * std::max(0.0, slack));
+      k.complementarity =
+          std::max(k.complementarity, (p.soft_penalty - lambda) * std::max(0.0, -slack));
+    } else {
+      k.primal = std::max(k.primal, -slack);
+      k.complementarity = std::max(k.complementarity, std::abs(lambda * slack));
+    }
   }
   return k;
 }
@@ -93,16 +101,22 @@ bool cholesky_in_place(Eigen::Ref<Eigen::MatrixXd> A) {
   return true;
 }
 
-double max_constraint_violation(const QpProblem& p, const Eigen::Ref<const Eigen::VectorXd>& x) {
-  double worst = 0.0;
-  const int n = static_cast<int>(p.M.cols());
+double max_constraint_violation(const QpProblem& p, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                double* soft_violation) {
+  double hard = 0.0, soft = 0.0;
   for (Eigen::Index i = 0; i < p.M.rows(); ++i) {
-    worst = std::max(worst, dot_n(p.M.row(i).data(), x.data(), n) - p.gamma[i]);
+    const double v = row_dot(p.M, i, x.data()) - p.gamma[i];
+    if (is_soft_row(p, static_cast<int>(i))) {
+      soft = std::max(soft, v);
+    } else {
+      hard = std::max(hard, v);
+    }
   }
-  return worst;
+  if (soft_violation != nullptr) *soft_violation = soft;
+  return hard;
 }
 
-void check_qp_problem(const QpProblem& p) {
+void check_qp_shape(const QpProblem& p) {
   const Eigen::Index n = p.E.rows();
   if (p.E.cols() != n || p.F.size() != n || p.M.cols() != n || p.gamma.size() != p.M.rows()) {
     throw std::invalid_argument("QP: inconsistent sizes (E " + std::to_string(p.E.rows()) + "x" +
@@ -112,6 +126,18 @@ void check_qp_problem(const QpProblem& p) {
                                 std::to_string(p.gamma.size()) + ")");
   }
   if (n == 0) throw std::invalid_argument("QP: no variables");
+  if (p.soft_begin < 0 || p.soft_end > p.M.rows() || p.soft_begin > p.soft_end) {
+    throw std::invalid_argument("QP: soft rows [" + std::to_string(p.soft_begin) + ", " +
+                                std::to_string(p.soft_end) + ") outside the " +
+                                std::to_string(p.M.rows()) + " rows");
+  }
+  if (p.soft_end > p.soft_begin && !(p.soft_penalty > 0.0 && std::isfinite(p.soft_penalty))) {
+    throw std::invalid_argument("QP: soft rows need a finite positive soft_penalty");
+  }
+}
+
+void check_qp_problem(const QpProblem& p) {
+  check_qp_shape(p);
   if (!p.E.allFinite() || !p.F.allFinite() || !p.M.allFinite() || !p.gamma.allFinite()) {
     throw std::invalid_argument("QP: the problem data are not finite");
   }

@@ -2,11 +2,21 @@
 // interchangeable backends (controllers/mpc/hildreth.h,
 // controllers/mpc/active_set.h):
 //
-//   minimize  1/2 x' E x + F' x   subject to   M x <= gamma
+//   minimize  1/2 x' E x + F' x + rho * sum_{i in S} max(0, M_i x - gamma_i)
+//   subject to  M_i x <= gamma_i  for the rows i not in S
 //
 // E must be symmetric positive definite (n x n), M is m x n (m may be 0).
-// Multipliers follow the sign convention E x + F + M' lambda = 0,
-// lambda >= 0, lambda_i (gamma_i - M_i x) = 0 at the optimum.
+// S = [soft_begin, soft_end) are soft rows with the exact (L1) penalty rho:
+// the same as giving each of them a slack s_i >= 0, M_i x - s_i <= gamma_i,
+// at the cost rho s_i, with the slacks eliminated. Its dual is the hard
+// problem's dual with the soft multipliers capped at rho, so both backends
+// handle it without extra variables, and the soft solution is the hard one
+// whenever the hard problem is feasible with multipliers below rho.
+//
+// Multipliers follow the sign convention E x + F + M' lambda = 0 with
+// lambda >= 0 and lambda_i (gamma_i - M_i x) = 0 for hard rows, and for soft
+// rows 0 <= lambda_i <= rho, lambda_i = 0 where M_i x < gamma_i and
+// lambda_i = rho where M_i x > gamma_i.
 //
 // The problem is passed as views (Eigen::Ref), so a caller can keep the
 // data in preallocated buffers and solve a sub-block without copying.
@@ -19,14 +29,16 @@
 
 namespace auvdive {
 
-using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
 // The problem, as views into the caller's data (valid while that data is).
 struct QpProblem {
   Eigen::Ref<const Eigen::MatrixXd> E;      // n x n Hessian, symmetric positive definite
   Eigen::Ref<const Eigen::VectorXd> F;      // n linear term
-  Eigen::Ref<const RowMatrixXd> M;          // m x n constraint matrix
+  Eigen::Ref<const Eigen::MatrixXd> M;      // m x n constraint matrix (column-major: the
+                                            // products M x over all rows are what costs)
   Eigen::Ref<const Eigen::VectorXd> gamma;  // m right-hand side
+  int soft_begin = 0;                       // first soft row
+  int soft_end = 0;           // one past the last soft row (empty range: all rows hard)
+  double soft_penalty = 0.0;  // rho > 0 when there are soft rows
   // Optional initial multipliers (size m), e.g. the previous sample's.
   // Dual coordinate methods start from them; the active-set method ignores them.
   const Eigen::VectorXd* dual_start = nullptr;
@@ -35,7 +47,7 @@ struct QpProblem {
 enum class QpStatus {
   kOptimal,      // KKT conditions hold to the backend's tolerance
   kApproximate,  // iteration cap reached; max_violation says how far from feasible
-  kInfeasible,   // the constraints contradict each other (or a zero row has gamma < 0)
+  kInfeasible,   // the hard rows contradict each other (or a hard zero row has gamma < 0)
 };
 const char* qp_status_name(QpStatus s);
 
@@ -44,7 +56,8 @@ struct QpResult {
   Eigen::VectorXd x;            // n: the solution (always finite)
   Eigen::VectorXd multipliers;  // m: lambda >= 0 (zero for inactive rows)
   int iterations = 0;           // backend-specific count (sweeps or active-set changes)
-  double max_violation = 0.0;   // max(0, max_i (M x - gamma)_i) of the returned x
+  double max_violation = 0.0;   // max(0, max (M_i x - gamma_i)) over the hard rows
+  double soft_violation = 0.0;  // the same over the soft rows (the relaxation used)
 };
 
 // A QP backend. solve() throws std::invalid_argument on inconsistent sizes,
@@ -81,10 +94,12 @@ std::unique_ptr<QpSolver> make_qp_solver(QpBackend backend, const HildrethSettin
 
 // The KKT residuals of a result, each in the problem's own units.
 struct KktResiduals {
-  double stationarity = 0.0;     // max |E x + F + M' lambda|
-  double primal = 0.0;           // max(0, max (M x - gamma))
-  double dual = 0.0;             // max(0, -min lambda)
-  double complementarity = 0.0;  // max |lambda_i (gamma_i - M_i x)|
+  double stationarity = 0.0;  // max |E x + F + M' lambda|
+  double primal = 0.0;        // max(0, max (M_i x - gamma_i)) over the hard rows
+  double dual = 0.0;          // how far some lambda_i lies outside [0, rho_i]
+  // max |lambda_i (gamma_i - M_i x)| over the hard rows; over the soft rows
+  // lambda_i (gamma_i - M_i x)+ and (rho - lambda_i) (M_i x - gamma_i)+.
+  double complementarity = 0.0;
 };
 KktResiduals kkt_residuals(const QpProblem& problem, const QpResult& result);
 
@@ -93,20 +108,45 @@ KktResiduals kkt_residuals(const QpProblem& problem, const QpResult& result);
 // false when A is not (numerically) positive definite.
 bool cholesky_in_place(Eigen::Ref<Eigen::MatrixXd> A);
 
-// The dot product of n contiguous values (a row of a row-major M, a column
-// of a column-major matrix) with x: the inner loop of the backends, kept
-// plain because n is small and Eigen's dynamic-size set-up would dominate.
-inline double dot_n(const double* a, const double* x, int n) {
+// The dot product of n values a[0], a[stride], ... with x: the inner loop
+// of the backends (a column of a column-major matrix with stride 1, a row
+// with its outer stride), kept plain because n is small and Eigen's
+// dynamic-size set-up would dominate.
+inline double dot_n(const double* a, const double* x, int n, Eigen::Index stride = 1) {
   double s = 0.0;
-  for (int k = 0; k < n; ++k) s += a[k] * x[k];
+  for (int k = 0; k < n; ++k) s += a[k * stride] * x[k];
   return s;
 }
+// out = M x - gamma, as one axpy per column of M (M is tall and narrow:
+// this is what Eigen's general product does slowest at these sizes).
+inline void constraint_residual(const Eigen::Ref<const Eigen::MatrixXd>& M, const double* x,
+                                const Eigen::Ref<const Eigen::VectorXd>& gamma,
+                                Eigen::Ref<Eigen::VectorXd> out) {
+  out = -gamma;
+  for (Eigen::Index j = 0; j < M.cols(); ++j) out += x[j] * M.col(j);
+}
+// Row i of M times x.
+inline double row_dot(const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index i, const double* x) {
+  return dot_n(M.data() + i, x, static_cast<int>(M.cols()), M.outerStride());
+}
 
-// Largest violation max(0, max_i (M x - gamma)_i).
+// Largest violation max(0, max (M_i x - gamma_i)) over the hard rows, and
+// (if soft_violation is given) over the soft rows.
 double max_constraint_violation(const QpProblem& problem,
-                                const Eigen::Ref<const Eigen::VectorXd>& x);
+                                const Eigen::Ref<const Eigen::VectorXd>& x,
+                                double* soft_violation = nullptr);
 
-// Throws std::invalid_argument unless the sizes agree and the data are finite.
+// Whether row i is soft.
+inline bool is_soft_row(const QpProblem& p, int i) {
+  return i >= p.soft_begin && i < p.soft_end;
+}
+
+// Throws std::invalid_argument unless the sizes agree, the data are finite
+// and the soft range and penalty make sense.
 void check_qp_problem(const QpProblem& problem);
+// The same without the finiteness of the data, which the backends check
+// on the way (a non-finite E fails its factorization, a non-finite F, M or
+// gamma shows in the first iterate) instead of reading every entry twice.
+void check_qp_shape(const QpProblem& problem);
 
 }  // namespace auvdive

@@ -135,6 +135,7 @@ class WaveField {
   // Elevation (up +) at earth (x, y) and time t.
   double elevation(double t, double x, double y = 0.0) const;
   // Kinematics at n points at time t; depth is below the mean surface (down +).
+  // y or depth may be null (all zero).
   // Above the mean surface (depth < 0) the velocities and accelerations
   // are those at depth 0 (no exponential growth). Points equally spaced on
   // a straight line (strips on a hull) take the faster kinematics_on_line.

@@ -20,7 +20,7 @@ TEST(ActiveSet, BoxConstrainedDiagonalQpIsTheClampedMinimum) {
   hi << 1.0, 1.0, 1.0, 1.0;
   Eigen::MatrixXd E = d.asDiagonal();
   Eigen::VectorXd F = -d.cwiseProduct(c);
-  RowMatrixXd M(2 * n, n);
+  Eigen::MatrixXd M(2 * n, n);
   M.setZero();
   Eigen::VectorXd gamma(2 * n);
   for (int i = 0; i < n; ++i) {
@@ -63,7 +63,7 @@ TEST(ActiveSet, DegenerateVertexWithDuplicateRows) {
   Eigen::MatrixXd E = Eigen::MatrixXd::Identity(2, 2);
   Eigen::VectorXd F(2);
   F << -2, -2;  // minimum at (2, 2)
-  RowMatrixXd M(5, 2);
+  Eigen::MatrixXd M(5, 2);
   M << 1, 0,  //
       0, 1,   //
       1, 1,   // passes through the vertex (1, 1) too
@@ -84,7 +84,7 @@ TEST(ActiveSet, ContradictoryBoundsAreInfeasibleWithAFiniteAnswer) {
   // x1 <= -1 and x1 >= 1.
   Eigen::MatrixXd E = Eigen::MatrixXd::Identity(2, 2);
   Eigen::VectorXd F = Eigen::VectorXd::Zero(2);
-  RowMatrixXd M(2, 2);
+  Eigen::MatrixXd M(2, 2);
   M << 1, 0, -1, 0;
   Eigen::VectorXd gamma(2);
   gamma << -1, -1;
@@ -123,7 +123,7 @@ TEST(ActiveSet, ZeroRowsAreIgnoredWhenTheyHoldAndInfeasibleWhenNot) {
   Eigen::MatrixXd E = Eigen::MatrixXd::Identity(2, 2);
   Eigen::VectorXd F(2);
   F << -1, 0;
-  RowMatrixXd M(2, 2);
+  Eigen::MatrixXd M(2, 2);
   M << 0, 0, 1, 0;
   Eigen::VectorXd gamma(2);
   gamma << 0.5, 0.25;

@@ -28,7 +28,7 @@ TEST(Hildreth, OneConstraintIsSolvedInOneSweepPlusTheCheck) {
   Eigen::MatrixXd E = Eigen::MatrixXd::Identity(2, 2);
   Eigen::VectorXd F(2), gamma(1);
   F << -1, -1;
-  RowMatrixXd M(1, 2);
+  Eigen::MatrixXd M(1, 2);
   M << 1, 1;
   gamma << 1;
   HildrethSolver solver;
@@ -98,7 +98,7 @@ TEST(Hildreth, ContradictoryBoundsGiveApproximateWithTheViolationNeverNan) {
   // x1 <= -1 and x1 >= 1: the dual is unbounded, so the sweeps run to the cap.
   Eigen::MatrixXd E = Eigen::MatrixXd::Identity(2, 2);
   Eigen::VectorXd F = Eigen::VectorXd::Zero(2);
-  RowMatrixXd M(2, 2);
+  Eigen::MatrixXd M(2, 2);
   M << 1, 0, -1, 0;
   Eigen::VectorXd gamma(2);
   gamma << -1, -1;
@@ -117,7 +117,7 @@ TEST(Hildreth, ZeroRowsAreSkippedAndInfeasibleWhenTheirBoundFails) {
   Eigen::MatrixXd E = Eigen::MatrixXd::Identity(2, 2);
   Eigen::VectorXd F(2);
   F << -1, 0;
-  RowMatrixXd M(2, 2);
+  Eigen::MatrixXd M(2, 2);
   M << 0, 0, 1, 0;
   Eigen::VectorXd gamma(2);
   gamma << 0.5, 0.25;

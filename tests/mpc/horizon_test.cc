@@ -40,7 +40,7 @@ TEST(Horizon, InputRowsAgreeWithTheInputSequence) {
   }();
   const int rows = num_input_rows(s);
   ASSERT_EQ(rows, 24);
-  RowMatrixXd M(rows, s.num_moves());
+  Eigen::MatrixXd M(rows, s.num_moves());
   input_constraint_matrix(s, M);
   Eigen::VectorXd gamma(rows);
   std::mt19937 rng(4);

@@ -1,7 +1,7 @@
 // QPs for the backend tests: random strictly convex QPs with a known
 // feasible point, and the QPs the PC-NMOL controller builds on the paper's
-// closed loop (rest to 3.5 m), plus a KKT check with tolerances scaled by
-// the problem's size.
+// closed loop (rest to 3.5 m, soft output rows), plus a KKT check with
+// tolerances scaled by the problem's size.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -21,9 +21,20 @@ namespace auvdive::testing {
 struct OwnedQp {
   Eigen::MatrixXd E;
   Eigen::VectorXd F;
-  RowMatrixXd M;
+  Eigen::MatrixXd M;
   Eigen::VectorXd gamma;
-  QpProblem view() const { return QpProblem{E, F, M, gamma}; }
+  int soft_begin = 0, soft_end = 0;
+  double soft_penalty = 0.0;
+  QpProblem view() const {
+    QpProblem p{E, F, M, gamma};
+    p.soft_begin = soft_begin;
+    p.soft_end = soft_end;
+    p.soft_penalty = soft_penalty;
+    return p;
+  }
+  static OwnedQp copy_of(const QpProblem& p) {
+    return {p.E, p.F, p.M, p.gamma, p.soft_begin, p.soft_end, p.soft_penalty};
+  }
 };
 
 // E = A'A + 0.1 I, Gaussian F and M, gamma = M x0 + slack with slack >= 0
@@ -62,6 +73,17 @@ inline double scale_of(const QpProblem& p, const QpResult& r) {
   return s;
 }
 
+// The scale of the complementarity products: multipliers times slacks.
+inline double product_scale_of(const QpProblem& p, const QpResult& r) {
+  double lambda = 1.0, slack = 1.0;
+  if (p.M.rows() > 0) {
+    lambda = std::max(lambda, r.multipliers.cwiseAbs().maxCoeff());
+    slack = std::max(slack, p.gamma.cwiseAbs().maxCoeff());
+    slack = std::max(slack, (p.M * r.x).cwiseAbs().maxCoeff());
+  }
+  return lambda * slack;
+}
+
 // Stationarity, primal and dual feasibility and complementarity within
 // tol relative to the problem's scale.
 inline void expect_kkt(const QpProblem& p, const QpResult& r, double tol) {
@@ -72,7 +94,7 @@ inline void expect_kkt(const QpProblem& p, const QpResult& r, double tol) {
   EXPECT_LE(k.stationarity, tol * s);
   EXPECT_LE(k.primal, tol * s);
   EXPECT_LE(k.dual, 0.0);
-  EXPECT_LE(k.complementarity, tol * s * s);
+  EXPECT_LE(k.complementarity, tol * product_scale_of(p, r));
 }
 
 // The closed loop of the paper set-up: paper plant from rest, reference

@@ -55,7 +55,7 @@ TEST(KktResiduals, ZeroAtAHandSolvedOptimum) {
   Eigen::MatrixXd E = Eigen::MatrixXd::Identity(2, 2);
   Eigen::VectorXd F(2), gamma(1);
   F << -1, -1;
-  RowMatrixXd M(1, 2);
+  Eigen::MatrixXd M(1, 2);
   M << 1, 0;
   gamma << 0.5;
   const QpProblem p{E, F, M, gamma};
@@ -79,7 +79,7 @@ TEST(KktResiduals, ZeroAtAHandSolvedOptimum) {
 TEST(CheckQpProblem, RejectsInconsistentSizesAndNonFiniteData) {
   Eigen::MatrixXd E = Eigen::MatrixXd::Identity(2, 2);
   Eigen::VectorXd F = Eigen::VectorXd::Zero(2), gamma = Eigen::VectorXd::Zero(1);
-  RowMatrixXd M = RowMatrixXd::Zero(1, 2);
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(1, 2);
   EXPECT_NO_THROW(check_qp_problem({E, F, M, gamma}));
   Eigen::VectorXd F3 = Eigen::VectorXd::Zero(3);
   EXPECT_THROW(check_qp_problem({E, F3, M, gamma}), std::invalid_argument);
@@ -99,7 +99,7 @@ TEST(QpSolvers, RejectAnIndefiniteHessian) {
   Eigen::MatrixXd E(2, 2);
   E << 1, 2, 2, 1;
   Eigen::VectorXd F = Eigen::VectorXd::Zero(2), gamma = Eigen::VectorXd::Zero(0);
-  RowMatrixXd M(0, 2);
+  Eigen::MatrixXd M(0, 2);
   QpResult r;
   for (QpBackend b : {QpBackend::kActiveSet, QpBackend::kHildreth}) {
     EXPECT_THROW(make_qp_solver(b)->solve({E, F, M, gamma}, &r), std::invalid_argument);
