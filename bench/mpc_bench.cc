@@ -1,0 +1,211 @@
+// One PC-NMOL step (linearization, condensing, QP) timed over the states of
+// a recorded closed-loop run on the paper plant (rest to 3.5 m, 60 s,
+// Np = 30, Nu = 2, every bound of the paper), for both QP backends, and
+// each backend alone on the QPs of that run.
+//
+// Besides Google Benchmark's mean time per step, every step is timed on
+// its own (steady_clock) and reported as counters: median_us and p99_us
+// over all steps, qp_median_us and qp_p99_us over the steps that solved a
+// QP, capped (share of QPs stopped at the iteration cap), qp_share, and
+// allocs (heap allocations per step; glibc builds only).
+//
+//   build-*/mpc_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <vector>
+
+#include "controllers/mpc/pc_nmol.h"
+#include "src/model/paper_model.h"
+#include "src/model/paper_plant.h"
+
+// Heap allocations are counted by wrapping glibc's malloc (not under the
+// sanitizers, which bring their own).
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+namespace {
+std::atomic<long> g_allocations{0};
+}
+extern "C" void* __libc_malloc(size_t size);
+extern "C" void* malloc(size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+#define AUVDIVE_COUNT_ALLOCATIONS 1
+#endif
+
+namespace auvdive {
+namespace {
+
+long allocations() {
+#ifdef AUVDIVE_COUNT_ALLOCATIONS
+  return g_allocations.load(std::memory_order_relaxed);
+#else
+  return -1;
+#endif
+}
+
+struct Sample {
+  double t;
+  Vector4 x_hat;
+  Vector2 u_prev;
+};
+
+PcNmolConfig paper_config(QpBackend backend) {
+  PcNmolConfig c;
+  c.model = paper_model();
+  c.qp_solver = backend;
+  return c;
+}
+
+const ReferenceFn& reference() {
+  static const ReferenceFn ref = [](double) { return Vector2(3.5, 0.0); };
+  return ref;
+}
+
+// The recorded run: the active-set controller on the paper plant from rest.
+const std::vector<Sample>& recorded_run() {
+  static const std::vector<Sample> run = [] {
+    std::vector<Sample> samples;
+    PcNmolController controller(paper_config(QpBackend::kActiveSet));
+    PaperPlantConfig pc;
+    pc.model = paper_model();
+    PaperModelPlant plant(pc);
+    plant.reset(Vector4::Zero());
+    Vector2 u_prev = Vector2::Zero();
+    for (int k = 0; k <= 600; ++k) {
+      const Sample s{k * 0.1, plant.state(), u_prev};
+      samples.push_back(s);
+      const ControlOutput out = controller.step({s.t, s.x_hat, s.u_prev, &reference()});
+      u_prev = slew_and_saturate(u_prev, out.u, pc.limits, 0.1);
+      plant.advance(out.u, 0.1);
+    }
+    return samples;
+  }();
+  return run;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+void BM_PcNmolStep(benchmark::State& state, QpBackend backend) {
+  const std::vector<Sample>& run = recorded_run();
+  PcNmolController controller(paper_config(backend));
+  std::vector<double> all_us, qp_us;
+  all_us.reserve(1 << 20);
+  qp_us.reserve(1 << 20);
+  long qps = 0, capped = 0, steps = 0;
+  size_t k = 0;
+  // One pass untimed, so every buffer has its final size.
+  for (const Sample& s : run) controller.step({s.t, s.x_hat, s.u_prev, &reference()});
+  controller.reset();
+  const long allocations_before = allocations();
+  for (auto _ : state) {
+    const Sample& s = run[k];
+    const auto t0 = std::chrono::steady_clock::now();
+    const ControlOutput out = controller.step({s.t, s.x_hat, s.u_prev, &reference()});
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(out);
+    const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    if (all_us.size() < all_us.capacity()) all_us.push_back(us);
+    if (controller.last_step_solved_qp()) {
+      ++qps;
+      if (out.status == SolveStatus::kApproximate) ++capped;
+      if (qp_us.size() < qp_us.capacity()) qp_us.push_back(us);
+    }
+    ++steps;
+    if (++k == run.size()) {
+      // Start the run again from rest (outside the timing).
+      state.PauseTiming();
+      k = 0;
+      controller.reset();
+      state.ResumeTiming();
+    }
+  }
+  const long allocated = allocations() - allocations_before;
+  state.counters["median_us"] = percentile(all_us, 0.5);
+  state.counters["p99_us"] = percentile(all_us, 0.99);
+  state.counters["qp_median_us"] = percentile(qp_us, 0.5);
+  state.counters["qp_p99_us"] = percentile(qp_us, 0.99);
+  state.counters["qp_share"] = steps ? static_cast<double>(qps) / steps : 0.0;
+  state.counters["capped"] = qps ? static_cast<double>(capped) / qps : 0.0;
+  state.counters["allocs"] = allocated >= 0 && steps ? static_cast<double>(allocated) / steps : -1;
+}
+
+// The QPs of the recorded run, as the controller built them.
+struct CapturedQp {
+  Eigen::MatrixXd E;
+  Eigen::VectorXd F;
+  Eigen::MatrixXd M;
+  Eigen::VectorXd gamma;
+  int soft_begin, soft_end;
+  double soft_penalty;
+  QpProblem view() const {
+    QpProblem p{E, F, M, gamma};
+    p.soft_begin = soft_begin;
+    p.soft_end = soft_end;
+    p.soft_penalty = soft_penalty;
+    return p;
+  }
+};
+
+const std::vector<CapturedQp>& captured_qps() {
+  static const std::vector<CapturedQp> qps = [] {
+    std::vector<CapturedQp> out;
+    PcNmolController controller(paper_config(QpBackend::kActiveSet));
+    for (const Sample& s : recorded_run()) {
+      controller.step({s.t, s.x_hat, s.u_prev, &reference()});
+      if (controller.last_step_solved_qp()) {
+        const QpProblem p = controller.last_qp();
+        out.push_back({p.E, p.F, p.M, p.gamma, p.soft_begin, p.soft_end, p.soft_penalty});
+      }
+    }
+    return out;
+  }();
+  return qps;
+}
+
+// A backend alone (factorization and solve, cold start) on the run's QPs.
+void BM_QpSolve(benchmark::State& state, QpBackend backend) {
+  const std::vector<CapturedQp>& qps = captured_qps();
+  auto solver = make_qp_solver(backend);
+  QpResult result;
+  std::vector<double> us_list;
+  us_list.reserve(1 << 20);
+  long capped = 0, solves = 0;
+  size_t k = 0;
+  for (auto _ : state) {
+    const CapturedQp& q = qps[k];
+    const QpProblem p = q.view();
+    const auto t0 = std::chrono::steady_clock::now();
+    solver->solve(p, &result);
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(result.x.data());
+    if (us_list.size() < us_list.capacity()) {
+      us_list.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+    capped += result.status == QpStatus::kApproximate;
+    ++solves;
+    if (++k == qps.size()) k = 0;
+  }
+  state.counters["median_us"] = percentile(us_list, 0.5);
+  state.counters["p99_us"] = percentile(us_list, 0.99);
+  state.counters["capped"] = solves ? static_cast<double>(capped) / solves : 0.0;
+  state.counters["qps"] = static_cast<double>(qps.size());
+}
+
+BENCHMARK_CAPTURE(BM_PcNmolStep, active_set, QpBackend::kActiveSet);
+BENCHMARK_CAPTURE(BM_PcNmolStep, hildreth, QpBackend::kHildreth);
+BENCHMARK_CAPTURE(BM_QpSolve, active_set, QpBackend::kActiveSet);
+BENCHMARK_CAPTURE(BM_QpSolve, hildreth, QpBackend::kHildreth);
+
+}  // namespace
+}  // namespace auvdive
+
+BENCHMARK_MAIN();
