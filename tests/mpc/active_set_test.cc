@@ -168,6 +168,72 @@ TEST(ActiveSet, KktHoldsOnTheClosedLoopQps) {
   }
 }
 
+// min 1/2 (x - 2)^2 with the soft row x <= 1: the row holds (x = 1,
+// lambda = 1) while rho >= 1 and gives way (x = 2 - rho, lambda = rho) below.
+TEST(ActiveSet, OneSoftRowHoldsOrGivesWayAtItsPenalty) {
+  Eigen::MatrixXd E = Eigen::MatrixXd::Ones(1, 1);
+  Eigen::VectorXd F = Eigen::VectorXd::Constant(1, -2.0), gamma = Eigen::VectorXd::Ones(1);
+  Eigen::MatrixXd M = Eigen::MatrixXd::Ones(1, 1);
+  for (double rho : {0.25, 0.5, 0.999, 1.5, 10.0}) {
+    QpProblem p{E, F, M, gamma};
+    p.soft_begin = 0;
+    p.soft_end = 1;
+    p.soft_penalty = rho;
+    QpResult r;
+    ActiveSetSolver().solve(p, &r);
+    ASSERT_EQ(r.status, QpStatus::kOptimal);
+    EXPECT_NEAR(r.x[0], rho >= 1.0 ? 1.0 : 2.0 - rho, 1e-14) << rho;
+    EXPECT_NEAR(r.multipliers[0], std::min(rho, 1.0), 1e-14) << rho;
+    EXPECT_NEAR(r.soft_violation, std::max(0.0, 1.0 - rho), 1e-14);
+    EXPECT_EQ(r.max_violation, 0.0);  // no hard rows
+    testing::expect_kkt(p, r, 1e-12);
+  }
+}
+
+TEST(ActiveSet, KktHoldsOnRandomQpsWithSoftRows) {
+  std::mt19937 rng(31);
+  int gave_way = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 1 + trial % 6;
+    const int m = 4 + (trial * 7) % 40;
+    const double rho = trial % 3 == 0 ? 0.1 : (trial % 3 == 1 ? 1.0 : 100.0);
+    const testing::OwnedQp q = testing::random_soft_qp(rng, n, m, m / 3, rho, 2.0);
+    QpResult r;
+    ActiveSetSolver().solve(q.view(), &r);
+    ASSERT_EQ(r.status, QpStatus::kOptimal) << "trial " << trial;
+    testing::expect_kkt(q.view(), r, 1e-9);
+    if (r.soft_violation > 1e-9) ++gave_way;
+  }
+  EXPECT_GT(gave_way, 50);  // the penalty was exercised, not just the hard case
+}
+
+// The exact penalty: with rho above the hard problem's largest multiplier
+// the soft solution is the hard one; soft rows that no x can meet (here a
+// pair that contradicts) only cost rho, they never make the problem infeasible.
+TEST(ActiveSet, ExactPenaltyGivesTheHardSolutionAndSoftRowsNeverMakeItInfeasible) {
+  std::mt19937 rng(41);
+  for (int trial = 0; trial < 100; ++trial) {
+    testing::OwnedQp q = testing::random_feasible_qp(rng, 4, 20, 0.3);
+    QpResult hard, soft;
+    ActiveSetSolver().solve(q.view(), &hard);
+    ASSERT_EQ(hard.status, QpStatus::kOptimal);
+    q.soft_begin = 5;
+    q.soft_end = 20;
+    q.soft_penalty = 2.0 * hard.multipliers.maxCoeff() + 1.0;
+    ActiveSetSolver().solve(q.view(), &soft);
+    ASSERT_EQ(soft.status, QpStatus::kOptimal);
+    EXPECT_LE((soft.x - hard.x).cwiseAbs().maxCoeff(), 1e-9 * (1 + hard.x.cwiseAbs().maxCoeff()));
+    EXPECT_LE(soft.soft_violation, 1e-9 * (1 + q.gamma.cwiseAbs().maxCoeff()));
+    // Now two soft rows that contradict each other.
+    q.M.row(6) = -q.M.row(5);
+    q.gamma[5] = q.gamma[6] = -1.0;
+    ActiveSetSolver().solve(q.view(), &soft);
+    EXPECT_EQ(soft.status, QpStatus::kOptimal);
+    EXPECT_GE(soft.soft_violation, 1.0 - 1e-9);  // a'x <= -1 and a'x >= 1
+    testing::expect_kkt(q.view(), soft, 1e-9);
+  }
+}
+
 TEST(ActiveSet, RejectsBadSettings) {
   ActiveSetSettings s;
   s.max_iterations = 0;

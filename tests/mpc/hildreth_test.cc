@@ -170,6 +170,45 @@ TEST(Hildreth, WarmStartFromTheOptimumConvergesAtOnce) {
   EXPECT_LE(distance(r.x, exact.x), 1e-6);
 }
 
+TEST(Hildreth, OneSoftRowHoldsOrGivesWayAtItsPenalty) {
+  Eigen::MatrixXd E = Eigen::MatrixXd::Ones(1, 1);
+  Eigen::VectorXd F = Eigen::VectorXd::Constant(1, -2.0), gamma = Eigen::VectorXd::Ones(1);
+  Eigen::MatrixXd M = Eigen::MatrixXd::Ones(1, 1);
+  for (double rho : {0.25, 0.5, 1.5, 10.0}) {
+    QpProblem p{E, F, M, gamma};
+    p.soft_begin = 0;
+    p.soft_end = 1;
+    p.soft_penalty = rho;
+    QpResult r;
+    HildrethSolver().solve(p, &r);
+    ASSERT_EQ(r.status, QpStatus::kOptimal);
+    EXPECT_NEAR(r.x[0], rho >= 1.0 ? 1.0 : 2.0 - rho, 1e-14) << rho;
+    EXPECT_NEAR(r.multipliers[0], std::min(rho, 1.0), 1e-14) << rho;
+  }
+}
+
+TEST(Hildreth, MatchesActiveSetOnRandomQpsWithSoftRows) {
+  std::mt19937 rng(31);
+  int converged = 0;
+  const int trials = 200;
+  for (int trial = 0; trial < trials; ++trial) {
+    const int n = 1 + trial % 5;
+    const int m = 4 + (trial * 7) % 24;
+    const double rho = trial % 3 == 0 ? 0.1 : (trial % 3 == 1 ? 1.0 : 100.0);
+    const testing::OwnedQp q = testing::random_soft_qp(rng, n, m, m / 3, rho, 2.0);
+    QpResult exact, r;
+    ActiveSetSolver().solve(q.view(), &exact);
+    ASSERT_EQ(exact.status, QpStatus::kOptimal);
+    HildrethSolver(patient()).solve(q.view(), &r);
+    ASSERT_TRUE(r.x.allFinite());
+    if (r.status != QpStatus::kOptimal) continue;
+    ++converged;
+    testing::expect_kkt(q.view(), r, 1e-6);
+    EXPECT_LE(distance(r.x, exact.x), 1e-6) << "trial " << trial;
+  }
+  EXPECT_GE(converged, trials * 3 / 4);
+}
+
 TEST(Hildreth, RejectsBadSettings) {
   HildrethSettings s;
   s.max_iterations = 0;

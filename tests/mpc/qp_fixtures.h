@@ -61,6 +61,19 @@ inline OwnedQp random_feasible_qp(std::mt19937& rng, int n, int m, double tight 
   return q;
 }
 
+// The same with rows [soft_begin, m) soft at penalty rho, their bounds
+// pulled in by `pull` so that some of them bind or give way.
+inline OwnedQp random_soft_qp(std::mt19937& rng, int n, int m, int soft_begin, double rho,
+                              double pull) {
+  OwnedQp q = random_feasible_qp(rng, n, m, 0.3);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (int i = soft_begin; i < m; ++i) q.gamma[i] -= pull * uniform(rng);
+  q.soft_begin = soft_begin;
+  q.soft_end = m;
+  q.soft_penalty = rho;
+  return q;
+}
+
 // Largest absolute entries, for scaling tolerances.
 inline double scale_of(const QpProblem& p, const QpResult& r) {
   double s = 1.0;
