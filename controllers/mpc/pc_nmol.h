@@ -33,9 +33,10 @@
 // `soft` with that row charged. Nothing divides by a zero row.
 //
 // Status of a step (ControlOutput): kUnconstrained (no QP), kOptimal (QP,
-// no slack), kSoft (QP, output bounds relaxed; max_violation is the largest
-// output violation of the plan, in m or rad), kApproximate (Hildreth hit
-// its cap; max_violation is the largest violation of any bound),
+// every bound met), kSoft (QP, output bounds relaxed; max_violation is the
+// largest output violation of the plan, in m or rad), kApproximate
+// (Hildreth hit its cap; max_violation is the largest violation of any
+// bound by the plan),
 // kInfeasible (the deflection and rate bounds contradict each other: a
 // rate-limited move toward the limits is applied), kFallback (non-finite
 // estimate, input or reference: the previous plan's next move is applied).

@@ -21,7 +21,8 @@
 // The problem is passed as views (Eigen::Ref), so a caller can keep the
 // data in preallocated buffers and solve a sub-block without copying.
 // Backends keep their own workspace and do not allocate once it has grown
-// to the largest problem seen.
+// to the largest problem seen; QpResult's vectors are resized (allocated)
+// only when n or m change.
 #pragma once
 
 #include <Eigen/Dense>
