@@ -101,13 +101,13 @@
       <geom name="mast" type="box" size="0.15 0.05 1.2525" pos="0 0 1.75209" material="hull_paint"/>
       <!-- the thrust line sits above the axis so that thrust balances the mast drag moment at 1.832 m/s, 3.5 m --><site name="thruster" pos="-3.2 0 0.133388"/>
       <body name="bow_plane" pos="0.736336 0 0.00458757">
-        <joint name="bow_plane" type="hinge" axis="0 1 0" range="-0.56 0.56" damping="6" armature="0.02"/>
+        <joint name="bow_plane" type="hinge" axis="0 1 0" range="-0.56 0.56" damping="19" armature="0.02"/>
         <inertial pos="0 0 0" mass="0.5" diaginertia="0.03 0.01 0.03"/>
         <geom type="box" size="0.170653 0.170653 0.02" pos="0 0.665653 0" material="fin_paint"/>
         <geom type="box" size="0.170653 0.170653 0.02" pos="0 -0.665653 0" material="fin_paint"/>
       </body>
       <body name="stern_plane" pos="-1.32871 0 0.00458757">
-        <joint name="stern_plane" type="hinge" axis="0 1 0" range="-0.47 0.47" damping="6" armature="0.02"/>
+        <joint name="stern_plane" type="hinge" axis="0 1 0" range="-0.47 0.47" damping="19" armature="0.02"/>
         <inertial pos="0 0 0" mass="0.5" diaginertia="0.02 0.01 0.02"/>
         <geom type="box" size="0.130638 0.130638 0.02" pos="0 0.510197 0" material="fin_paint"/>
         <geom type="box" size="0.130638 0.130638 0.02" pos="0 -0.510197 0" material="fin_paint"/>
@@ -116,9 +116,15 @@
   </worldbody>
 
   <actuator>
-    <!-- position servos; the slew limit (5 deg/s) is applied to their reference -->
-    <position name="bow_servo" joint="bow_plane" kp="200" ctrlrange="-0.5236 0.5236"/>
-    <position name="stern_servo" joint="stern_plane" kp="200" ctrlrange="-0.4363 0.4363"/>
+    <!-- position servos; the slew limit (5 deg/s) is applied to their reference.
+         kp 2000 N m/rad with the hinge damping 19 N m s/rad on 0.03 kg m^2
+         (fin plus armature) is an overdamped servo (damping ratio 1.2, lag
+         about 10 ms): its impulse response is positive, so the fin never
+         moves faster than its slew-limited reference; only the coupling
+         to the hull's pitch acceleration moves it off (by under 3e-4 of
+         the rate limit in sea state 3). -->
+    <position name="bow_servo" joint="bow_plane" kp="2000" ctrlrange="-0.5236 0.5236"/>
+    <position name="stern_servo" joint="stern_plane" kp="2000" ctrlrange="-0.4363 0.4363"/>
     <general name="thruster" site="thruster" gear="1 0 0 0 0 0" ctrlrange="-3000 3000"/>
   </actuator>
 </mujoco>

@@ -21,6 +21,10 @@ controller:
   input_weight: 10
   qp_solver: active-set
   linearization: paper
+  # the physics is not the model: the controller keeps its predicted pitch
+  # 1 deg inside the 5 deg bound (without it, 5.4 deg in calm water and
+  # 5.9 deg in this sea)
+  pitch_backoff_deg: 1
 observer:
   type: roso
   gain: lmi

@@ -23,9 +23,11 @@ ActuatorLimits actuator_limits(const Scenario& s) {
   return l;
 }
 
+// The bounds the predictive controllers enforce: the scenario's, with the
+// pitch bound tightened by controller.pitch_backoff_deg.
 OutputLimits output_limits(const Scenario& s) {
   OutputLimits l;
-  l.pitch_limit = s.constraints.pitch_limit;
+  l.pitch_limit = s.constraints.pitch_limit - s.controller.pitch_backoff;
   l.depth_min = s.constraints.depth_min;
   l.depth_max = s.constraints.depth_max;
   return l;

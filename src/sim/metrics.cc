@@ -43,7 +43,13 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
   }
   const double Ts = s.controller.period;
   const auto& c = s.constraints;
-  const double fin_tol = 1e-9, rate_tol = 1e-6;
+  // Tolerances of the limit checks. The rate is the difference of the
+  // sampled elevator angles; on the MuJoCo plant the angle is a servo's,
+  // whose inertia couples to the hull's pitch acceleration and moves it
+  // off its slew-limited reference by up to about 3e-4 of the rate limit
+  // (models/dolphin_mk2.xml, kp 2000): a rate within 0.1 % of the limit is
+  // the limit. The paper plant's slew limiter is exact.
+  const double fin_tol = 1e-9, rate_tol = 1e-3;
 
   // depth tracking
   const double ref_final = rows.back().ref[0];
@@ -101,7 +107,7 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
       m.stern_travel += std::abs(r.fins[kStern] - rows[k - 1].fins[kStern]);
       ss_bow_rate += rate[kBow] * rate[kBow];
       ss_stern_rate += rate[kStern] * rate[kStern];
-      rate_bad = rate.cwiseAbs().maxCoeff() > c.fin_rate_limit * (1 + rate_tol) + rate_tol;
+      rate_bad = rate.cwiseAbs().maxCoeff() > c.fin_rate_limit * (1 + rate_tol) + 1e-9;
     }
     const bool pitch_bad = std::abs(r.x[kPitch]) > c.pitch_limit;
     const bool depth_bad = r.x[kDepth] < c.depth_min || r.x[kDepth] > c.depth_max;

@@ -100,6 +100,7 @@ const std::vector<Field>& schema() {
       real("controller.hildreth_tolerance", AUVDIVE_REF(controller.hildreth_tolerance), 0.0, 1.0,
            "", true),
       real("controller.soft_penalty", AUVDIVE_REF(controller.soft_penalty), 0.0, 1e12, "", true),
+      real("controller.pitch_backoff_deg", AUVDIVE_REF(controller.pitch_backoff), 0.0, 90, "deg"),
       choice("controller.prediction_model", AUVDIVE_REF(controller.prediction_model),
              {"paper", "linear"}),
       real("controller.pid.depth_kp", AUVDIVE_REF(controller.pid.depth_kp), 0.0, 1e3, ""),
@@ -371,6 +372,8 @@ void check(bool ok, const std::string& source, const std::string& msg) {
 void validate(const Scenario& s, const std::string& src) {
   check(s.constraints.depth_min < s.constraints.depth_max, src,
         "constraints.depth_min must be below constraints.depth_max");
+  check(s.controller.pitch_backoff < s.constraints.pitch_limit, src,
+        "controller.pitch_backoff_deg must be below constraints.pitch_limit_deg");
   check(s.controller.control_horizon <= s.controller.horizon, src,
         "controller.control_horizon must not exceed controller.horizon");
   check(s.waves.omega_min < s.waves.omega_max, src,

@@ -66,6 +66,10 @@ struct ScenarioController {
   int hildreth_max_iterations = 200;
   double hildreth_tolerance = 1e-8;
   double soft_penalty = 1e4;  // exact penalty on output-bound slack
+  // The predictive controllers constrain |pitch| <= pitch_limit - backoff
+  // (constraint tightening: a margin for the physics not being the model);
+  // the metrics keep the true limit.
+  double pitch_backoff = 0.0;
   std::string prediction_model = "paper";  // paper | linear (g switched off)
   ScenarioPid pid;
   ScenarioNpc npc;

@@ -53,6 +53,15 @@ TEST(Scenario, WrongTypeAndOutOfRange) {
   EXPECT_NE(e.find("not valid YAML"), std::string::npos) << e;
 }
 
+TEST(Scenario, PitchBackoffIsInDegreesAndBelowTheBound) {
+  const Scenario s = parse_scenario("controller: {pitch_backoff_deg: 1}", "test.yaml");
+  EXPECT_NEAR(s.controller.pitch_backoff, 1 * kDeg, 1e-15);
+  const std::string e = error_of("controller: {pitch_backoff_deg: 5}");
+  EXPECT_NE(e.find("controller.pitch_backoff_deg must be below constraints.pitch_limit_deg"),
+            std::string::npos)
+      << e;
+}
+
 TEST(Scenario, OverridesNestedKeys) {
   const Scenario s = parse_scenario(
       "controller: {type: pid}", "test.yaml",
