@@ -22,10 +22,10 @@ std::shared_ptr<const ocean::WaveField> sea_state_3() {
 }
 
 // The integrator of every benchmark (plant.integrator): AUVDIVE_INTEGRATOR
-// in the environment, default implicit (the scenario's default).
+// in the environment, default euler (the scenario's default).
 std::string integrator() {
   const char* e = std::getenv("AUVDIVE_INTEGRATOR");
-  return e ? e : "implicit";
+  return e ? e : "euler";
 }
 
 MujocoPlantConfig config(bool hydro, std::shared_ptr<const ocean::WaveField> waves,

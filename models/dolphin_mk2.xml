@@ -42,7 +42,7 @@
 <mujoco model="dolphin_mk2">
   <compiler angle="radian" autolimits="true"/>
   <!-- no contacts and no constraint solver: the servos and the slew limiter bound the elevators -->
-  <option timestep="0.001" integrator="implicit" gravity="0 0 -9.81">
+  <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81">
     <flag contact="disable" constraint="disable"/>
   </option>
 

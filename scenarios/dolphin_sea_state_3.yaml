@@ -9,7 +9,7 @@ plant:
   type: mujoco
   model: models/dolphin_mk2.xml
   timestep: 0.001
-  integrator: implicit
+  integrator: euler
 vehicle:
   speed: 1.832
 controller:

@@ -42,7 +42,7 @@ struct MujocoPlantConfig {
   std::string model_path;
   double speed = 1.832;                 // surge speed the thruster holds [m/s]
   double timestep = 0.001;              // MuJoCo step [s]; <= 0 keeps the MJCF's
-  std::string integrator = "implicit";  // euler | rk4 | implicit; "" keeps the MJCF's
+  std::string integrator = "euler";     // euler | rk4 | implicit; "" keeps the MJCF's
   double wave_update_period = 0.02;     // [s]; 0 = exact kinematics every evaluation
   ActuatorLimits limits;                // servo deflection and slew limits
   VehiclePerturbation perturb;

@@ -26,7 +26,7 @@ struct ScenarioPlant {
   std::string type = "paper";  // paper | mujoco
   std::string model = "models/dolphin_mk2.xml";  // MJCF, relative to the scenario's directory
   double timestep = 0.001;                       // MuJoCo step [s]
-  std::string integrator = "implicit";           // euler | rk4 | implicit
+  std::string integrator = "euler";              // euler | rk4 | implicit
   double wave_update_period = 0.02;              // wave kinematics refresh [s]
 };
 

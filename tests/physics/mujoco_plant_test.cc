@@ -18,6 +18,7 @@ const std::string kModel = std::string(AUVDIVE_SOURCE_DIR) + "/models/dolphin_mk
 
 MujocoPlantConfig config(double speed = 1.832) {
   MujocoPlantConfig c;
+  c.integrator = "euler";
   c.model_path = kModel;
   c.speed = speed;
   return c;
@@ -161,9 +162,12 @@ TEST(MujocoPlant, BadIntegratorIsRejected) {
 }
 
 // A 20 s dive in waves, sampled every control period.
-std::vector<double> dive(std::shared_ptr<const ocean::WaveField> waves) {
+std::vector<double> dive(std::shared_ptr<const ocean::WaveField> waves,
+                         const std::string& integrator = "euler", double timestep = 0.001) {
   MujocoPlantConfig c = config();
   c.waves = std::move(waves);
+  c.integrator = integrator;
+  c.timestep = timestep;
   MujocoPlant plant(c);
   plant.reset(Vector4(0, 0, 1.0, 0));
   std::vector<double> trace;
@@ -194,6 +198,33 @@ TEST(MujocoPlant, TwoThreadsGiveTheSameTrajectoriesAsOneAfterTheOther) {
   EXPECT_EQ(par_b, serial_b);
   EXPECT_NE(serial_a, serial_b);
   EXPECT_EQ(registered_passive_models(), 0);
+}
+
+// Euler is the default: MuJoCo 2.2's Euler already integrates joint
+// damping implicitly, and the hydrodynamic forces come through the passive
+// callback, which the implicit integrator does not differentiate, so both
+// solve the same linear system each step (Euler at half the cost).
+TEST(MujocoPlant, EulerAndImplicitIntegratorsAgree) {
+  ocean::SeaSpec sea;
+  sea.seed = 5;
+  auto waves = std::make_shared<const ocean::WaveField>(sea);
+  const std::vector<double> euler = dive(waves, "euler"), implicit = dive(waves, "implicit");
+  const std::vector<double> rk4 = dive(waves, "rk4"), euler_fine = dive(waves, "euler", 0.0005);
+  ASSERT_EQ(euler.size(), implicit.size());
+  auto max_state_diff = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double d = 0;
+    for (size_t i = 0; i < a.size(); i += 5) {  // the four states, not the wave load
+      for (size_t j = i; j < i + 4; ++j) d = std::max(d, std::abs(a[j] - b[j]));
+    }
+    return d;
+  };
+  EXPECT_LT(max_state_diff(euler, implicit), 1e-9);
+  // Against RK4, Euler's difference is its truncation error: under a
+  // centimetre over the 20 s dive at 1 ms, and at least first order
+  // (halving the step removes at least 40 % of it; measured: 64 %).
+  const double e1 = max_state_diff(euler, rk4), e2 = max_state_diff(euler_fine, rk4);
+  EXPECT_LT(e1, 0.01);
+  EXPECT_LT(e2, 0.6 * e1) << e1 << " " << e2;
 }
 
 }  // namespace
