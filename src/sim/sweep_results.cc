@@ -1,0 +1,453 @@
+// The files of a sweep: runs.jsonl, summary.csv, summary.json, figures.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "src/report/plot.h"
+#include "src/sim/metrics.h"
+#include "src/sim/sweep.h"
+
+namespace auvdive {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// The metric columns of summary.csv, in order.
+const std::vector<std::string>& csv_metrics() {
+  static const std::vector<std::string> cols = {
+      "depth_iae",          "depth_rmse",         "depth_rmse_settled",   "pitch_rmse",
+      "settling_time",      "depth_overshoot",    "max_abs_pitch",        "max_abs_bow",
+      "max_abs_stern",      "max_abs_bow_rate",   "max_abs_stern_rate",   "bow_travel",
+      "stern_travel",       "bow_rate_rms",       "stern_rate_rms",       "constraint_violations",
+      "non_optimal_solves", "observer_rmse_heave_vel", "observer_rmse_pitch_rate",
+      "wave_heave_force_std", "wave_pitch_moment_std", "simulated_time"};
+  return cols;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string csv_value(const ordered_json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) return csv_field(v.get<std::string>());
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number_float()) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.10g", v.get<double>());
+    return buf;
+  }
+  return csv_field(v.dump());
+}
+
+// A number of a record's metrics (NaN if absent or null).
+double metric(const ordered_json& rec, const std::string& key) {
+  const auto m = rec.find("metrics");
+  return m == rec.end() ? NAN : sweep_metric(*m, key);
+}
+
+// The parameter columns: the sweep's keys in order, then the derived seeds.
+std::vector<std::string> parameter_columns(const Sweep& sw) {
+  std::vector<std::string> cols;
+  for (const SweepParameter& p : sw.parameters) cols.push_back(p.key);
+  for (const char* k : {"seed", "waves.seed"}) {
+    if (std::find(cols.begin(), cols.end(), k) == cols.end()) cols.push_back(k);
+  }
+  return cols;
+}
+
+// The records of the sweep's index range.
+std::vector<const ordered_json*> in_range(const Sweep& sw, const SweepRecords& records) {
+  std::vector<const ordered_json*> out;
+  for (const auto& [index, rec] : records) {
+    if (index >= 0 && index < sw.total_runs()) out.push_back(&rec);
+  }
+  return out;
+}
+
+// Controllers in order of first appearance by index.
+std::vector<std::string> controllers_of(const std::vector<const ordered_json*>& recs) {
+  std::vector<std::string> out;
+  for (const ordered_json* r : recs) {
+    const std::string c = r->value("controller", "");
+    if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  }
+  return out;
+}
+
+ordered_json rate(long passed, long runs) {
+  return runs > 0 ? ordered_json(static_cast<double>(passed) / runs) : ordered_json(nullptr);
+}
+
+ordered_json spread(std::vector<double> v, double scale = 1.0) {
+  std::vector<double> finite;
+  for (double x : v) {
+    if (std::isfinite(x)) finite.push_back(x * scale);
+  }
+  auto num = [](double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); };
+  ordered_json j;
+  j["median"] = num(quantile(finite, 0.5));
+  j["p90"] = num(quantile(finite, 0.9));
+  j["max"] = num(finite.empty() ? NAN : *std::max_element(finite.begin(), finite.end()));
+  return j;
+}
+
+double elevator_travel_deg(const ordered_json& rec) {
+  return (metric(rec, "bow_travel") + metric(rec, "stern_travel")) * kRadToDeg;
+}
+
+void write_csv(const Sweep& sw, const std::vector<const ordered_json*>& recs,
+               const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  const std::vector<std::string> params = parameter_columns(sw);
+  out << "index,draw,point,seed,controller,status,pass,failed";
+  for (const auto& p : params) out << "," << csv_field(p);
+  for (const auto& m : csv_metrics()) out << "," << m;
+  out << "\n";
+  for (const ordered_json* r : recs) {
+    std::string failed;
+    for (const auto& f : r->value("failed", ordered_json::array())) {
+      failed += (failed.empty() ? "" : ";") + f.get<std::string>();
+    }
+    out << r->value("index", 0L) << "," << r->value("draw", 0L) << "," << r->value("point", 0L)
+        << "," << csv_value(r->value("seed", ordered_json())) << ","
+        << csv_field(r->value("controller", "")) << "," << csv_field(r->value("status", "")) << ","
+        << (r->value("pass", false) ? "true" : "false") << "," << csv_field(failed);
+    const ordered_json values = r->value("parameters", ordered_json::object());
+    for (const auto& p : params) {
+      out << "," << (values.contains(p) ? csv_value(values[p]) : std::string());
+    }
+    const ordered_json metrics = r->value("metrics", ordered_json::object());
+    for (const auto& m : csv_metrics()) {
+      out << "," << (metrics.contains(m) ? csv_value(metrics[m]) : std::string());
+    }
+    out << "\n";
+  }
+}
+
+// Step-line histograms of one quantity per group, over shared bins.
+std::vector<report::Series> shared_histograms(const std::vector<std::string>& groups,
+                                              const std::vector<std::vector<double>>& values) {
+  double lo = INFINITY, hi = -INFINITY;
+  size_t n = 0;
+  for (const auto& v : values) {
+    for (double x : v) {
+      if (!std::isfinite(x)) continue;
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+      ++n;
+    }
+  }
+  if (n == 0) return {};
+  if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
+    lo -= 0.5;
+    hi += 0.5;
+  }
+  const int bins = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(n))), 8, 40);
+  const double w = (hi - lo) / bins;
+  std::vector<report::Series> out;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    std::vector<double> count(bins, 0.0);
+    for (double x : values[g]) {
+      if (std::isfinite(x)) count[std::clamp(static_cast<int>((x - lo) / w), 0, bins - 1)] += 1;
+    }
+    report::Series s;
+    s.label = groups[g];
+    s.color = static_cast<int>(g);
+    s.x.push_back(lo);
+    s.y.push_back(0);
+    for (int b = 0; b < bins; ++b) {
+      s.x.push_back(lo + b * w);
+      s.y.push_back(count[b]);
+      s.x.push_back(lo + (b + 1) * w);
+      s.y.push_back(count[b]);
+    }
+    s.x.push_back(hi);
+    s.y.push_back(0);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+bool write_figures(const Sweep& sw, const std::vector<const ordered_json*>& recs,
+                   const std::string& dir, std::string* error) {
+  using report::Figure;
+  using report::Panel;
+  using report::Series;
+  if (recs.empty()) return true;
+  const std::vector<std::string> groups = controllers_of(recs);
+  auto group_of = [&](const ordered_json* r) {
+    return static_cast<size_t>(std::find(groups.begin(), groups.end(),
+                                         r->value("controller", "")) - groups.begin());
+  };
+
+  // pass rate per controller, as bars
+  Figure pass_fig;
+  pass_fig.title = sw.name + ": pass rate per controller";
+  pass_fig.xlabel = "controller (see legend)";
+  pass_fig.height = 450;
+  Panel bars{"", "runs passing [%]", {}, {0.0, 100.0}};
+  for (size_t g = 0; g < groups.size(); ++g) {
+    long runs = 0, passed = 0;
+    for (const ordered_json* r : recs) {
+      if (group_of(r) != g) continue;
+      ++runs;
+      passed += r->value("pass", false) ? 1 : 0;
+    }
+    const double pct = runs > 0 ? 100.0 * passed / runs : 0.0;
+    char label[128];
+    std::snprintf(label, sizeof label, "%s: %.1f %% of %ld", groups[g].c_str(), pct, runs);
+    const double x0 = g + 0.6, x1 = g + 1.4;
+    bars.series.push_back(Series{label, {x0, x0, x1, x1}, {0, pct, pct, 0}, static_cast<int>(g)});
+  }
+  pass_fig.panels.push_back(bars);
+  if (!report::write_png(pass_fig, dir + "/figures/pass_rate.png", error)) return false;
+
+  // distributions per controller: depth IAE, max pitch, elevator travel
+  Figure dist;
+  dist.title = sw.name + ": distributions per controller";
+  dist.xlabel = "value (unit in each panel's title)";
+  struct Quantity {
+    const char* title;
+    double (*get)(const ordered_json&);
+  };
+  const Quantity quantities[] = {
+      {"depth IAE [m s]", [](const ordered_json& r) { return metric(r, "depth_iae"); }},
+      {"max |pitch| [deg]",
+       [](const ordered_json& r) { return metric(r, "max_abs_pitch") * kRadToDeg; }},
+      {"elevator travel, bow + stern [deg]", elevator_travel_deg},
+  };
+  for (const Quantity& q : quantities) {
+    std::vector<std::vector<double>> values(groups.size());
+    for (const ordered_json* r : recs) values[group_of(r)].push_back(q.get(*r));
+    Panel p{q.title, "runs", shared_histograms(groups, values), {}};
+    if (!p.series.empty()) dist.panels.push_back(std::move(p));
+  }
+  if (!dist.panels.empty() &&
+      !report::write_png(dist, dir + "/figures/distributions.png", error)) {
+    return false;
+  }
+
+  // each perturbed key against the settled depth error
+  Figure sens;
+  sens.title = sw.name + ": depth RMSE after settling against each perturbed key";
+  sens.xlabel = "value of the key in the panel's title";
+  for (const SweepParameter& p : sw.parameters) {
+    if (p.kind == SweepDistribution::kFixed || !p.numeric()) continue;
+    if ((p.kind == SweepDistribution::kChoice || p.kind == SweepDistribution::kGrid) &&
+        p.values.size() < 2) {
+      continue;
+    }
+    Panel panel{p.key, "depth RMSE settled [m]", {}, {}};
+    for (size_t g = 0; g < groups.size(); ++g) {
+      Series s{groups[g], {}, {}, static_cast<int>(g), false, true};
+      for (const ordered_json* r : recs) {
+        if (group_of(r) != g) continue;
+        const ordered_json values = r->value("parameters", ordered_json::object());
+        if (!values.contains(p.key) || !values[p.key].is_number()) continue;
+        s.x.push_back(values[p.key].get<double>());
+        s.y.push_back(metric(*r, "depth_rmse_settled"));
+      }
+      panel.series.push_back(std::move(s));
+    }
+    sens.panels.push_back(std::move(panel));
+  }
+  if (!sens.panels.empty()) {
+    sens.columns = std::min<int>(3, static_cast<int>(sens.panels.size()));
+    sens.width = 560 * sens.columns;
+    const int rows = static_cast<int>((sens.panels.size() + sens.columns - 1) / sens.columns);
+    sens.height = std::max(450, 320 * rows);
+    if (!report::write_png(sens, dir + "/figures/sensitivity.png", error)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// ---- runs.jsonl ------------------------------------------------------------------
+
+RunsFile read_runs_jsonl(const std::string& path) {
+  RunsFile rf;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return rf;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+
+  // complete lines end in '\n'; what follows the last one was cut short
+  std::vector<std::string> lines;
+  size_t start = 0;
+  for (size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1) {
+    lines.push_back(text.substr(start, nl - start));
+  }
+  if (start < text.size()) rf.dropped_tail = true;
+
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const std::string& line = lines[i];
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    ordered_json rec = ordered_json::parse(line, nullptr, false);
+    const bool last = i + 1 == lines.size() && !rf.dropped_tail;
+    if (rec.is_discarded() || !rec.is_object()) {
+      if (last) {  // a half-written line that still got its newline
+        rf.dropped_tail = true;
+        break;
+      }
+      throw ScenarioError(path + ": line " + std::to_string(i + 1) +
+                          " is not a JSON object (only the last line may be incomplete)");
+    }
+    const auto idx = rec.find("index");
+    if (idx == rec.end() || !idx->is_number_integer() || idx->get<long>() < 0) {
+      throw ScenarioError(path + ": line " + std::to_string(i + 1) + ": no run index");
+    }
+    const long index = idx->get<long>();
+    const auto [it, inserted] = rf.records.emplace(index, rec);
+    if (!inserted) {
+      if (it->second.dump() != rec.dump()) {
+        throw ScenarioError(path + ": line " + std::to_string(i + 1) + ": run " +
+                            std::to_string(index) + " appears twice with different content");
+      }
+      continue;
+    }
+    rf.lines.push_back(line);
+  }
+  return rf;
+}
+
+void write_runs_jsonl(const SweepRecords& records, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    for (const auto& [index, rec] : records) out << rec.dump() << "\n";
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+  }
+  fs::rename(tmp, path);
+}
+
+// ---- summary ------------------------------------------------------------------------
+
+nlohmann::ordered_json sweep_summary(const Sweep& sw, const SweepRecords& records,
+                                     const SweepInvocation& inv) {
+  const std::vector<const ordered_json*> recs = in_range(sw, records);
+  long passed = 0, stopped = 0, errors = 0;
+  std::map<std::string, long> failed_counts;
+  for (const ordered_json* r : recs) {
+    passed += r->value("pass", false) ? 1 : 0;
+    const std::string status = r->value("status", "");
+    stopped += status != "ok" ? 1 : 0;
+    errors += status.compare(0, 6, "error:") == 0 ? 1 : 0;
+    for (const auto& f : r->value("failed", ordered_json::array())) {
+      ++failed_counts[f.get<std::string>()];
+    }
+  }
+  const long n = static_cast<long>(recs.size());
+
+  ordered_json j;
+  j["sweep"] = sw.name;
+  j["fingerprint"] = sw.fingerprint();
+  j["seed"] = sw.seed;
+  j["runs_per_point"] = sw.runs;
+  j["grid_points"] = sw.grid_points();
+  j["total_runs"] = sw.total_runs();
+  j["completed"] = n;
+  j["missing"] = sw.total_runs() - n;
+  j["passed"] = passed;
+  j["pass_rate"] = rate(passed, n);
+  j["stopped"] = stopped;
+  j["errors"] = errors;
+
+  // per controller: pass rate and the spread of the main metrics
+  ordered_json by = ordered_json::object();
+  for (const std::string& c : controllers_of(recs)) {
+    long runs = 0, ok = 0;
+    std::vector<double> rmse, iae, pitch, travel;
+    for (const ordered_json* r : recs) {
+      if (r->value("controller", "") != c) continue;
+      ++runs;
+      ok += r->value("pass", false) ? 1 : 0;
+      rmse.push_back(metric(*r, "depth_rmse_settled"));
+      iae.push_back(metric(*r, "depth_iae"));
+      pitch.push_back(metric(*r, "max_abs_pitch"));
+      travel.push_back(elevator_travel_deg(*r));
+    }
+    ordered_json e;
+    e["runs"] = runs;
+    e["passed"] = ok;
+    e["pass_rate"] = rate(ok, runs);
+    e["depth_rmse_settled"] = spread(rmse);
+    e["depth_iae"] = spread(iae);
+    e["max_abs_pitch_deg"] = spread(pitch, kRadToDeg);
+    e["elevator_travel_deg"] = spread(travel);
+    by[c] = e;
+  }
+  j["by_controller"] = by;
+
+  // per grid point
+  if (sw.grid_points() > 1) {
+    ordered_json points = ordered_json::array();
+    for (long g = 0; g < sw.grid_points(); ++g) {
+      long runs = 0, ok = 0;
+      ordered_json values = ordered_json::object();
+      for (const ordered_json* r : recs) {
+        if (r->value("point", -1L) != g) continue;
+        if (runs == 0) {
+          const ordered_json params = r->value("parameters", ordered_json::object());
+          for (const SweepParameter& p : sw.parameters) {
+            if (p.kind == SweepDistribution::kGrid && params.contains(p.key)) {
+              values[p.key] = params[p.key];
+            }
+          }
+        }
+        ++runs;
+        ok += r->value("pass", false) ? 1 : 0;
+      }
+      ordered_json e;
+      e["point"] = g;
+      e["values"] = values;
+      e["runs"] = runs;
+      e["passed"] = ok;
+      e["pass_rate"] = rate(ok, runs);
+      points.push_back(e);
+    }
+    j["by_grid_point"] = points;
+  }
+  ordered_json fails = ordered_json::object();
+  for (const auto& [k, v] : failed_counts) fails[k] = v;
+  j["failed_criteria"] = fails;
+  j["wall_time_s"] = inv.wall_time_s;
+  j["executed"] = inv.executed;
+  j["jobs"] = inv.jobs;
+  j["shard"] = inv.shard;
+  return j;
+}
+
+bool write_sweep_results(const Sweep& sw, const SweepRecords& records, const std::string& dir,
+                         const SweepInvocation& inv, std::string* error) {
+  fs::create_directories(dir);
+  const std::vector<const ordered_json*> recs = in_range(sw, records);
+  write_csv(sw, recs, dir + "/summary.csv");
+  {
+    std::ofstream out(dir + "/summary.json");
+    out << sweep_summary(sw, records, inv).dump(2) << "\n";
+    if (!out) throw std::runtime_error("cannot write " + dir + "/summary.json");
+  }
+  std::string err;
+  if (!write_figures(sw, recs, dir, &err)) {
+    if (error) *error = err;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace auvdive
