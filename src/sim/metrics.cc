@@ -43,13 +43,13 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
   }
   const double Ts = s.controller.period;
   const auto& c = s.constraints;
-  // Tolerances of the limit checks. The rate is the difference of the
-  // sampled elevator angles; on the MuJoCo plant the angle is a servo's,
-  // whose inertia couples to the hull's pitch acceleration and moves it
-  // off its slew-limited reference by up to about 3e-4 of the rate limit
-  // (models/dolphin_mk2.xml, kp 2000): a rate within 0.1 % of the limit is
-  // the limit. The paper plant's slew limiter is exact.
-  const double fin_tol = 1e-9, rate_tol = 1e-3;
+  // Tolerances of the elevator checks, relative to the limit. On the
+  // MuJoCo plant the sampled angle is a servo's, whose inertia couples to
+  // the hull's pitch acceleration and moves it off its slew-limited and
+  // saturated reference by up to about 3e-4 of the rate limit
+  // (models/dolphin_mk2.xml, kp 2000): within 0.1 % of a limit is at the
+  // limit. The paper plant's slew limiter and saturation are exact.
+  const double fin_tol = 1e-3, rate_tol = 1e-3;
 
   // depth tracking
   const double ref_final = rows.back().ref[0];
@@ -96,8 +96,8 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
   double ss_bow_rate = 0, ss_stern_rate = 0;
   for (size_t k = 0; k < rows.size(); ++k) {
     const LogRow& r = rows[k];
-    bool fins_bad = std::abs(r.fins[kBow]) > c.bow_limit + fin_tol ||
-                    std::abs(r.fins[kStern]) > c.stern_limit + fin_tol;
+    bool fins_bad = std::abs(r.fins[kBow]) > c.bow_limit * (1 + fin_tol) + 1e-9 ||
+                    std::abs(r.fins[kStern]) > c.stern_limit * (1 + fin_tol) + 1e-9;
     bool rate_bad = false;
     if (k > 0) {
       const Vector2 rate = (r.fins - rows[k - 1].fins) / Ts;

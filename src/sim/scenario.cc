@@ -112,7 +112,7 @@ const std::vector<Field>& schema() {
            "m s"),
       integer("controller.npc.max_iterations", AUVDIVE_REF(controller.npc.max_iterations), 1,
               100000),
-      real("controller.npc.max_time", AUVDIVE_REF(controller.npc.max_time), 0.0, 60.0, "s", true),
+      real("controller.npc.max_time", AUVDIVE_REF(controller.npc.max_time), 0.0, 60.0, "s"),
       real("controller.npc.tolerance", AUVDIVE_REF(controller.npc.tolerance), 0.0, 1.0, "", true),
       flag("controller.npc.force_failure", AUVDIVE_REF(controller.npc.force_failure)),
 
