@@ -141,7 +141,8 @@ struct NpcCallbacks {
     for (size_t s = 0; s < k.free_outputs_.size(); ++s) {
       const int o = k.free_outputs_[s];
       const double y = k.pred_.Y[o];
-      const double slack = soft ? x[nm + s] : 0.0;
+      const int slack_index = soft ? k.slack_of_[s] : -1;
+      const double slack = slack_index >= 0 ? x[nm + slack_index] : 0.0;
       result[row] = y - k.y_max_[o] - slack;
       result[row + 1] = k.y_min_[o] - y - slack;
       if (grad != nullptr) {
@@ -149,9 +150,9 @@ struct NpcCallbacks {
           grad[row * n + j] = k.pred_.dYdU(o, j);
           grad[(row + 1) * n + j] = -k.pred_.dYdU(o, j);
         }
-        if (soft) {
-          grad[row * n + nm + s] = -1.0;
-          grad[(row + 1) * n + nm + s] = -1.0;
+        if (slack_index >= 0) {
+          grad[row * n + nm + slack_index] = -1.0;
+          grad[(row + 1) * n + nm + slack_index] = -1.0;
         }
       }
       row += 2;
@@ -202,29 +203,32 @@ NpcController::NpcController(NpcConfig config)
 
   // The two SLSQP programs: rate bounds as variable bounds, the rest as rows.
   const int K = static_cast<int>(free_outputs_.size());
-  const int hard_rows = num_deflection_rows_ + 2 * K;
-  const double du = spec_.move_limit();
-  const double inf = std::numeric_limits<double>::infinity();
+  slack_of_.resize(K);
   programs_ = std::make_unique<Programs>(Programs{nlopt::opt(nlopt::LD_SLSQP, num_moves_),
                                                   nlopt::opt(nlopt::LD_SLSQP, num_moves_ + K)});
-  for (nlopt::opt* o : {&programs_->hard, &programs_->soft}) {
-    const unsigned n = o->get_dimension();
-    std::vector<double> lower(n, 0.0), upper(n, inf);
-    for (int j = 0; j < num_moves_; ++j) {
-      lower[j] = -du;
-      upper[j] = du;
-    }
-    o->set_lower_bounds(lower);
-    o->set_upper_bounds(upper);
-    const bool soft = o == &programs_->soft;
-    o->set_min_objective(soft ? NpcCallbacks::soft_cost : NpcCallbacks::hard_cost, this);
-    o->add_inequality_mconstraint(NpcCallbacks::rows, this,
-                                  std::vector<double>(hard_rows, cfg_.tolerance));
-    o->set_maxeval(cfg_.max_iterations);
-    o->set_maxtime(cfg_.max_time);
-    o->set_ftol_rel(cfg_.tolerance);
-  }
+  configure_program(programs_->hard, false);
+  configure_program(programs_->soft, true);
   reset();
+}
+
+void NpcController::configure_program(nlopt::opt& o, bool soft) {
+  const int hard_rows = num_deflection_rows_ + 2 * static_cast<int>(free_outputs_.size());
+  const double du = spec_.move_limit();
+  const double inf = std::numeric_limits<double>::infinity();
+  const unsigned n = o.get_dimension();
+  std::vector<double> lower(n, 0.0), upper(n, inf);
+  for (int j = 0; j < num_moves_; ++j) {
+    lower[j] = -du;
+    upper[j] = du;
+  }
+  o.set_lower_bounds(lower);
+  o.set_upper_bounds(upper);
+  o.set_min_objective(soft ? NpcCallbacks::soft_cost : NpcCallbacks::hard_cost, this);
+  o.add_inequality_mconstraint(NpcCallbacks::rows, this,
+                               std::vector<double>(hard_rows, cfg_.tolerance));
+  o.set_maxeval(cfg_.max_iterations);
+  o.set_maxtime(cfg_.max_time);
+  o.set_ftol_rel(cfg_.tolerance);
 }
 
 NpcController::~NpcController() = default;
@@ -266,9 +270,8 @@ Eigen::VectorXd NpcController::constraints(const Eigen::Ref<const Eigen::VectorX
   return c;
 }
 
-bool NpcController::solve_program(bool soft, std::vector<double>* x, int* evaluations,
+bool NpcController::solve_program(nlopt::opt& o, std::vector<double>* x, int* evaluations,
                                   bool* capped) {
-  nlopt::opt& o = soft ? programs_->soft : programs_->hard;
   double f = 0.0;
   bool ok = false;
   try {
@@ -379,7 +382,7 @@ ControlOutput NpcController::step(const ControlInput& in) {
   bool capped = false;
   double vin = 0.0, vout = 0.0;
   bool accepted = false;
-  if (solve_program(false, &x, &evaluations, &capped)) {
+  if (solve_program(programs_->hard, &x, &evaluations, &capped)) {
     const Eigen::Map<const Eigen::VectorXd> dU(x.data(), nm);
     plan_violations(dU, &vin, &vout);
     // Violations of the fixed first step are no reason to relax the rest.
@@ -391,28 +394,59 @@ ControlOutput NpcController::step(const ControlInput& in) {
   }
 
   // 2. Soft output rows, from the hard program's iterate (inside the rate
-  //    bounds) with the slacks that make it feasible.
+  //    bounds) with the slacks that make it feasible: first slacks only on
+  //    the rows near or past their bounds (header: Screening), then, if a
+  //    row kept hard is active at that solution, on every row.
   if (!accepted && !cfg_.force_failure) {
     soft_used_ = true;
     const int K = static_cast<int>(free_outputs_.size());
-    std::vector<double> xs(nm + K, 0.0);
-    for (int j = 0; j < nm; ++j) xs[j] = std::isfinite(x[j]) ? std::clamp(x[j], -du, du) : 0.0;
-    const Eigen::Map<const Eigen::VectorXd> start(xs.data(), nm);
-    const Eigen::VectorXd start_copy = start;
-    evaluate(start_copy.data());
+    std::vector<double> start(nm, 0.0);
+    for (int j = 0; j < nm; ++j) start[j] = std::isfinite(x[j]) ? std::clamp(x[j], -du, du) : 0.0;
+    evaluate(start.data());
+    const Eigen::VectorXd y_start = pred_.Y;
+    // Distance of row s from its nearer bound at the start (< 0: broken).
+    auto margin_at = [&](const Eigen::VectorXd& Y, int s) {
+      const int o = free_outputs_[s];
+      return std::min(y_max_[o] - Y[o], Y[o] - y_min_[o]);
+    };
+    auto screen = [&](int o) { return 0.25 * (y_max_[o] - y_min_[o]); };
+    int slacks = 0;
     for (int s = 0; s < K; ++s) {
       const int o = free_outputs_[s];
-      xs[nm + s] = std::max({0.0, pred_.Y[o] - y_max_[o], y_min_[o] - pred_.Y[o]});
+      const double w = screen(o);
+      slack_of_[s] = (!std::isfinite(w) || margin_at(y_start, s) < w) ? slacks++ : -1;
     }
-    failure_.clear();
-    capped = false;
-    if (solve_program(true, &xs, &evaluations, &capped)) {
+    bool solved = false;
+    for (int pass = 0; pass < 2 && !solved; ++pass) {
+      if (pass == 1) {  // every row gets its slack
+        for (int s = 0; s < K; ++s) slack_of_[s] = s;
+        slacks = K;
+      }
+      std::vector<double> xs(nm + slacks, 0.0);
+      std::copy(start.begin(), start.end(), xs.begin());
+      for (int s = 0; s < K; ++s) {
+        if (slack_of_[s] >= 0) xs[nm + slack_of_[s]] = std::max(0.0, -margin_at(y_start, s));
+      }
+      nlopt::opt reduced;
+      if (slacks < K) {
+        reduced = nlopt::opt(nlopt::LD_SLSQP, nm + slacks);
+        configure_program(reduced, true);
+      }
+      nlopt::opt& o = slacks < K ? reduced : programs_->soft;
+      failure_.clear();
+      capped = false;
+      if (!solve_program(o, &xs, &evaluations, &capped)) continue;
       x.assign(xs.begin(), xs.begin() + nm);
       const Eigen::Map<const Eigen::VectorXd> dU(x.data(), nm);
       plan_violations(dU, &vin, &vout);
-      accepted = vin <= tol;
-      if (!accepted) failure_ = "deflection or rate bound broken";
+      bool hard_row_active = false;
+      for (int s = 0; s < K && slacks < K; ++s) {
+        hard_row_active |= slack_of_[s] < 0 && margin_at(pred_.Y, s) <= tol;
+      }
+      solved = !hard_row_active;
     }
+    accepted = solved && vin <= tol;
+    if (solved && !accepted) failure_ = "deflection or rate bound broken";
   }
   if (!accepted) {
     ControlOutput out = fallback(in.u_prev, failure_.empty() ? "no acceptable plan" : failure_);

@@ -27,6 +27,15 @@
 // CB = 0) are left out of the rows, as PC-NMOL drops them; if they break a
 // bound the step is `soft` with that violation.
 //
+// Screening. SLSQP's cost grows with the number of variables, and a slack
+// per output row (58 at Np = 30) made the soft program 70 times dearer
+// than the hard one. The soft program first gets slacks only for the rows
+// that the hard program's iterate breaks or comes within a quarter of the
+// channel's range of (the others stay hard). If at its solution no hard
+// row is active, that solution satisfies the full soft program's KKT
+// conditions too (an inactive row's slack is optimally zero); otherwise
+// the full soft program is solved from it.
+//
 // Limits. max_iterations caps NLopt's evaluations of the cost (maxeval;
 // SLSQP evaluates it once per iteration plus once per extra line-search
 // step), max_time caps the wall time of one SLSQP call (maxtime, 0: none).
@@ -52,6 +61,10 @@
 
 #include "controllers/interfaces.h"
 #include "controllers/mpc/horizon.h"
+
+namespace nlopt {
+class opt;
+}
 
 namespace auvdive {
 
@@ -125,7 +138,9 @@ class NpcController final : public Controller {
   void evaluate(const double* dU);
   // One SLSQP program (hard or soft) from `start`; returns false on an
   // NLopt exception (failure_ says which), leaving the iterate in `x`.
-  bool solve_program(bool soft, std::vector<double>* x, int* evaluations, bool* capped);
+  bool solve_program(nlopt::opt& o, std::vector<double>* x, int* evaluations, bool* capped);
+  // Bounds, cost, rows and limits of a program (soft: slacks after the moves).
+  void configure_program(nlopt::opt& o, bool soft);
   // Largest violation of the deflection and rate bounds and of the output
   // bounds for the plan dU.
   void plan_violations(const Eigen::Ref<const Eigen::VectorXd>& dU, double* input_violation,
@@ -143,6 +158,9 @@ class NpcController final : public Controller {
   // Output rows that depend on dU (index into Y), and rows in the programs.
   std::vector<int> free_outputs_;
   int num_deflection_rows_ = 0;  // 4 Nu
+  // Per free output: its slack's index among the soft program's slacks,
+  // or -1 for a row kept hard.
+  std::vector<int> slack_of_;
 
   // The step's data.
   Vector4 x_ = Vector4::Zero();
