@@ -74,15 +74,22 @@ void draw_line(const std::vector<double>& x, const std::vector<double>& y, bool 
   flush();
 }
 
-void draw_points(const std::vector<double>& x, const std::vector<double>& y) {
+void draw_points(const std::vector<double>& x, const std::vector<double>& y, bool log_y) {
   std::vector<PLFLT> xs, ys;
   for (size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
-    if (std::isfinite(x[i]) && std::isfinite(y[i])) {
+    double v = y[i];
+    if (log_y) v = v > 0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN();
+    if (std::isfinite(x[i]) && std::isfinite(v)) {
       xs.push_back(x[i]);
-      ys.push_back(y[i]);
+      ys.push_back(v);
     }
   }
-  if (!xs.empty()) plstring(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), "#(210)");
+  if (xs.empty()) return;
+  PLFLT def = 0, cur = 0;
+  plgchr(&def, &cur);
+  plschr(0.0, 2.2 * cur / def);  // the dot symbol at the axes' text size is hard to see
+  plstring(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), "#(210)");
+  plschr(0.0, cur / def);
 }
 
 }  // namespace
@@ -153,7 +160,10 @@ bool write_png(const Figure& fig, const std::string& path, std::string* error) {
       for (double v : s.y) yr.add(panel.log_y ? (v > 0 ? std::log10(v) : NAN) : v);
     }
     for (double g : panel.guides) yr.add(panel.log_y ? std::log10(g) : g);
-    xr.finish(false);
+    // scatter panels keep their extreme points off the frame
+    const bool scatter = std::any_of(panel.series.begin(), panel.series.end(),
+                                     [](const Series& s) { return s.points; });
+    xr.finish(scatter);
     yr.finish(true);
     plwind(xr.lo, xr.hi, yr.lo, yr.hi);
     // a light grid under a dark frame
@@ -189,7 +199,7 @@ bool write_png(const Figure& fig, const std::string& path, std::string* error) {
       pllsty(s.dashed ? 2 : 1);
       plwidth(1.6);
       if (s.points) {
-        draw_points(s.x, s.y);
+        draw_points(s.x, s.y, panel.log_y);
       } else {
         draw_line(s.x, s.y, panel.log_y);
       }

@@ -208,7 +208,15 @@ struct SweepInvocation {
 bool write_sweep_results(const Sweep& sw, const SweepRecords& records, const std::string& dir,
                          const SweepInvocation& inv, std::string* error);
 
-// The summary.json object (also returned for printing).
+// Spearman's rank correlation of x and y (Pearson's on their ranks, ties
+// taking their mean rank); NaN if fewer than 3 pairs or either is constant.
+// +inf values rank last (a run that lost the vehicle ranks worst).
+double spearman(const std::vector<double>& x, const std::vector<double>& y);
+
+// The summary.json object (also returned for printing). by_controller.C.
+// sensitivity maps each drawn numeric key to its Spearman correlation with
+// depth_rmse_settled over C's runs (a run without that metric counts as
+// the worst), largest magnitude first.
 nlohmann::ordered_json sweep_summary(const Sweep& sw, const SweepRecords& records,
                                      const SweepInvocation& inv);
 

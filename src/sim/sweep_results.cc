@@ -136,20 +136,24 @@ void write_csv(const Sweep& sw, const std::vector<const ordered_json*>& recs,
   }
 }
 
-// Step-line histograms of one quantity per group, over shared bins.
+// Step-line histograms of one quantity per group, over shared bins from
+// the 2nd to the 98th percentile (the outer 2 % on each side, a few lost
+// vehicles, fall in the end bins instead of squeezing the rest into one).
 std::vector<report::Series> shared_histograms(const std::vector<std::string>& groups,
                                               const std::vector<std::vector<double>>& values) {
-  double lo = INFINITY, hi = -INFINITY;
-  size_t n = 0;
+  std::vector<double> all;
   for (const auto& v : values) {
     for (double x : v) {
-      if (!std::isfinite(x)) continue;
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-      ++n;
+      if (std::isfinite(x)) all.push_back(x);
     }
   }
+  const size_t n = all.size();
   if (n == 0) return {};
+  double lo = quantile(all, 0.02), hi = quantile(all, 0.98);
+  if (!(hi > lo)) {
+    lo = *std::min_element(all.begin(), all.end());
+    hi = *std::max_element(all.begin(), all.end());
+  }
   if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
     lo -= 0.5;
     hi += 0.5;
@@ -217,7 +221,7 @@ bool write_figures(const Sweep& sw, const std::vector<const ordered_json*>& recs
   // distributions per controller: depth IAE, max pitch, elevator travel
   Figure dist;
   dist.title = sw.name + ": distributions per controller";
-  dist.xlabel = "value (unit in each panel's title)";
+  dist.xlabel = "value (unit in each panel's title); the outer 2 % in the end bins";
   struct Quantity {
     const char* title;
     double (*get)(const ordered_json&);
@@ -240,8 +244,12 @@ bool write_figures(const Sweep& sw, const std::vector<const ordered_json*>& recs
   }
 
   // each perturbed key against the settled depth error
+  std::vector<double> rmse_guides;
+  for (const PassLimit& l : sw.pass.limits) {
+    if (l.metric == "depth_rmse_settled" && l.limit > 0) rmse_guides.push_back(l.limit);
+  }
   Figure sens;
-  sens.title = sw.name + ": depth RMSE after settling against each perturbed key";
+  sens.title = sw.name + ", depth RMSE settled [m] vs";
   sens.xlabel = "value of the key in the panel's title";
   for (const SweepParameter& p : sw.parameters) {
     if (p.kind == SweepDistribution::kFixed || !p.numeric()) continue;
@@ -249,7 +257,9 @@ bool write_figures(const Sweep& sw, const std::vector<const ordered_json*>& recs
         p.values.size() < 2) {
       continue;
     }
-    Panel panel{p.key, "depth RMSE settled [m]", {}, {}};
+    // log scale: the errors span from centimetres to a lost vehicle; the
+    // pass bound on the error, if any, as a guide
+    Panel panel{p.key, "depth RMSE settled [m]", {}, rmse_guides, true};
     for (size_t g = 0; g < groups.size(); ++g) {
       Series s{groups[g], {}, {}, static_cast<int>(g), false, true};
       for (const ordered_json* r : recs) {
@@ -337,6 +347,45 @@ void write_runs_jsonl(const SweepRecords& records, const std::string& path) {
 
 // ---- summary ------------------------------------------------------------------------
 
+namespace {
+
+std::vector<double> mean_ranks(const std::vector<double>& v) {
+  std::vector<size_t> order(v.size());
+  for (size_t i = 0; i < v.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
+  std::vector<double> r(v.size());
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    const double mean_rank = 0.5 * static_cast<double>(i + j);
+    for (size_t k = i; k <= j; ++k) r[order[k]] = mean_rank;
+    i = j + 1;
+  }
+  return r;
+}
+
+}  // namespace
+
+double spearman(const std::vector<double>& x, const std::vector<double>& y) {
+  std::vector<double> xs, ys;
+  for (size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
+    if (std::isnan(x[i]) || std::isnan(y[i])) continue;
+    xs.push_back(x[i]);
+    ys.push_back(y[i]);
+  }
+  if (xs.size() < 3) return NAN;
+  const std::vector<double> rx = mean_ranks(xs), ry = mean_ranks(ys);
+  const double mean = 0.5 * static_cast<double>(xs.size() - 1);
+  double sxy = 0, sxx = 0, syy = 0;
+  for (size_t i = 0; i < rx.size(); ++i) {
+    sxy += (rx[i] - mean) * (ry[i] - mean);
+    sxx += (rx[i] - mean) * (rx[i] - mean);
+    syy += (ry[i] - mean) * (ry[i] - mean);
+  }
+  if (sxx <= 0 || syy <= 0) return NAN;
+  return sxy / std::sqrt(sxx * syy);
+}
+
 nlohmann::ordered_json sweep_summary(const Sweep& sw, const SweepRecords& records,
                                      const SweepInvocation& inv) {
   const std::vector<const ordered_json*> recs = in_range(sw, records);
@@ -389,6 +438,31 @@ nlohmann::ordered_json sweep_summary(const Sweep& sw, const SweepRecords& record
     e["depth_iae"] = spread(iae);
     e["max_abs_pitch_deg"] = spread(pitch, kRadToDeg);
     e["elevator_travel_deg"] = spread(travel);
+    // Spearman of each drawn numeric key against the settled depth RMSE
+    std::vector<double> outcome;
+    for (double v : rmse) outcome.push_back(std::isfinite(v) ? v : INFINITY);
+    std::vector<std::pair<double, std::string>> sens;
+    for (const SweepParameter& p : sw.parameters) {
+      if (p.kind == SweepDistribution::kFixed || p.kind == SweepDistribution::kGrid ||
+          !p.numeric()) {
+        continue;
+      }
+      std::vector<double> x;
+      for (const ordered_json* r : recs) {
+        if (r->value("controller", "") != c) continue;
+        const ordered_json params = r->value("parameters", ordered_json::object());
+        const auto it = params.find(p.key);
+        x.push_back(it != params.end() && it->is_number() ? it->get<double>() : NAN);
+      }
+      const double rho = spearman(x, outcome);
+      if (std::isfinite(rho)) sens.emplace_back(rho, p.key);
+    }
+    std::stable_sort(sens.begin(), sens.end(), [](const auto& a, const auto& b) {
+      return std::abs(a.first) > std::abs(b.first);
+    });
+    ordered_json sj = ordered_json::object();
+    for (const auto& [rho, key] : sens) sj[key] = rho;
+    e["sensitivity"] = sj;
     by[c] = e;
   }
   j["by_controller"] = by;

@@ -306,3 +306,22 @@ TEST(SweepJudge, CriteriaAgainstMetrics) {
 
 }  // namespace
 }  // namespace auvdive
+
+namespace auvdive {
+namespace {
+
+TEST(SweepSensitivity, SpearmanOnRanksWithTiesAndInfinities) {
+  const std::vector<double> x{1, 2, 3, 4, 5};
+  EXPECT_NEAR(spearman(x, {1, 4, 9, 16, 25}), 1.0, 1e-15);  // any increasing map
+  EXPECT_NEAR(spearman(x, {5, 3, 2, 1, -7}), -1.0, 1e-15);
+  // ties take their mean rank: 4 / sqrt(5 * 4)
+  EXPECT_NEAR(spearman({1, 2, 3, 4}, {1, 1, 2, 2}), 4.0 / std::sqrt(20.0), 1e-15);
+  // +inf ranks last: y ranks (0, 2, 1) against (0, 1, 2)
+  EXPECT_NEAR(spearman({1, 2, 3}, {1, INFINITY, 2}), 0.5, 1e-15);
+  EXPECT_TRUE(std::isnan(spearman(x, {2, 2, 2, 2, 2})));  // constant
+  EXPECT_TRUE(std::isnan(spearman({1, 2}, {1, 2})));       // too few
+  EXPECT_NEAR(spearman({1, NAN, 2, 3}, {3, 0, 2, 1}), -1.0, 1e-15);  // NaN pairs skipped
+}
+
+}  // namespace
+}  // namespace auvdive
