@@ -36,6 +36,10 @@ parameters:
   vehicle.speed: {uniform: {min: 1.6, max: 2.0}}
   # results must not depend on the machine's load (many runs share the cores)
   controller.npc.max_time: 0
+  # the study's pitch bound is 10 deg, so the predictive controllers plan to
+  # the true 5 deg bound rather than the main job's 1 deg tighter one (with
+  # it they hold depth worse: README, The mismatch study)
+  controller.pitch_backoff_deg: 0
 
   # sea state 3 (significant height 0.5-1.25 m, the paper's range), from
   # any heading between a following and a head sea
@@ -50,5 +54,5 @@ parameters:
 pass:
   require_status_ok: true     # no physics or controller failure
   max_depth_violations: 0     # never broaches (depth > 0) nor passes 5 m
-  max_depth_rmse_settled: 0.5 # depth held within 0.5 m RMS after 40 s (nominal PID 0.19, PC-NMOL 0.27, NPC 0.84 m)
+  max_depth_rmse_settled: 0.5 # depth held within 0.5 m RMS after 40 s (nominal: PID 0.19, PC-NMOL 0.25, NPC 0.21 m)
   max_abs_pitch_deg: 10
