@@ -1,4 +1,5 @@
 #include "src/sim/scenario.h"
+#include "src/sim/yaml_input.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -406,29 +407,12 @@ void apply_override(YAML::Node& root, const Override& o, const std::string& sour
     throw ScenarioError("--set " + o.path + ": unknown key; expected one of: " +
                         keys_under(prefix));
   }
-  YAML::Node value;
-  try {
-    value = YAML::Load(o.value);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError("--set " + o.path + "=" + o.value + ": not a YAML value: " + e.what());
-  }
+  const YAML::Node value = parse_override_value(o);
   std::vector<std::string> parts;
   std::stringstream ss(o.path);
   for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-  // Rebuild the chain of maps (yaml-cpp nodes are references).
-  std::vector<YAML::Node> chain{root};
-  for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node next = chain.back()[parts[i]];
-    if (!next.IsDefined() || next.IsNull()) {
-      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
-      next = chain.back()[parts[i]];
-    }
-    if (!next.IsMap()) {
-      throw ScenarioError(source + ": " + o.path + ": cannot set inside a non-mapping value");
-    }
-    chain.push_back(next);
-  }
-  chain.back()[parts.back()] = value;
+  set_yaml_path(root, parts, value, false,
+                source + ": " + o.path + ": cannot set inside a non-mapping value");
 }
 
 }  // namespace
@@ -470,14 +454,7 @@ Override parse_override(const std::string& text) {
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
                         const std::vector<Override>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(source + ": not valid YAML: " + e.what());
-  }
-  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw ScenarioError(source + ": expected a mapping of scenario keys");
+  YAML::Node root = parse_yaml_mapping(yaml_text, source, "scenario keys");
   for (const Override& o : overrides) apply_override(root, o, source);
 
   Scenario s;
@@ -489,11 +466,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(ss.str(), path, overrides);
+  return parse_scenario(read_input_file(path, "scenario file"), path, overrides);
 }
 
 std::string scenario_to_yaml(const Scenario& s_in) {

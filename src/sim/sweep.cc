@@ -1,5 +1,6 @@
 // The sweep file, the seeds, the draws of each run and the per-run record.
 #include "src/sim/sweep.h"
+#include "src/sim/yaml_input.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -129,12 +130,7 @@ std::string similar_keys(const std::string& key) {
 // under `parameters.` the longest prefix that is a scenario key is one
 // parameter (its dots are part of the key).
 void apply_sweep_set(YAML::Node& root, const Override& o) {
-  YAML::Node value;
-  try {
-    value = YAML::Load(o.value);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError("--set " + o.path + "=" + o.value + ": not a YAML value: " + e.what());
-  }
+  const YAML::Node value = parse_override_value(o);
   std::vector<std::string> parts;
   const std::string params = "parameters.";
   if (o.path.compare(0, params.size(), params) == 0) {
@@ -155,18 +151,7 @@ void apply_sweep_set(YAML::Node& root, const Override& o) {
     std::stringstream ss(o.path);
     for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
   }
-  // rebuild the chain of maps (yaml-cpp nodes are references)
-  std::vector<YAML::Node> chain{root};
-  for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node next = chain.back()[parts[i]];
-    if (!next.IsDefined() || next.IsNull() || next.IsScalar()) {
-      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
-      next = chain.back()[parts[i]];
-    }
-    if (!next.IsMap()) throw ScenarioError("--set " + o.path + ": cannot set inside a list");
-    chain.push_back(next);
-  }
-  chain.back()[parts.back()] = value;
+  set_yaml_path(root, parts, value, true, "--set " + o.path + ": cannot set inside a list");
 }
 
 // ---- parameters ----------------------------------------------------------------
@@ -473,14 +458,7 @@ std::string Sweep::fingerprint() const {
 
 Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
                   const std::vector<std::string>& sets) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(source + ": not valid YAML: " + e.what());
-  }
-  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw ScenarioError(source + ": expected a mapping of sweep keys");
+  YAML::Node root = parse_yaml_mapping(yaml_text, source, "sweep keys");
 
   Sweep sw;
   sw.source = source;
@@ -591,11 +569,7 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
 }
 
 Sweep load_sweep(const std::string& path, const std::vector<std::string>& sets) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open the sweep file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_sweep(ss.str(), path, sets);
+  return parse_sweep(read_input_file(path, "sweep file"), path, sets);
 }
 
 // ---- public: seeds ------------------------------------------------------------------

@@ -1,0 +1,53 @@
+#include "src/sim/yaml_input.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace auvdive {
+
+std::string read_input_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path + ": cannot open the " + what);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+YAML::Node parse_yaml_mapping(const std::string& text, const std::string& source,
+                              const std::string& what) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source + ": not valid YAML: " + e.what());
+  }
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw ScenarioError(source + ": expected a mapping of " + what);
+  return root;
+}
+
+YAML::Node parse_override_value(const Override& o) {
+  try {
+    return YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("--set " + o.path + "=" + o.value + ": not a YAML value: " + e.what());
+  }
+}
+
+void set_yaml_path(YAML::Node root, const std::vector<std::string>& parts,
+                   const YAML::Node& value, bool replace_scalars, const std::string& error) {
+  // Rebuild the chain of maps (yaml-cpp nodes are references).
+  std::vector<YAML::Node> chain{root};
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = chain.back()[parts[i]];
+    if (!next.IsDefined() || next.IsNull() || (replace_scalars && next.IsScalar())) {
+      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next = chain.back()[parts[i]];
+    }
+    if (!next.IsMap()) throw ScenarioError(error);
+    chain.push_back(next);
+  }
+  chain.back()[parts.back()] = value;
+}
+
+}  // namespace auvdive

@@ -1,0 +1,32 @@
+// YAML input shared by scenario and sweep files: reading the file, the
+// top-level mapping, --set values and setting a dotted path in a tree.
+// Every failure is a ScenarioError naming the file or the --set text.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "src/sim/scenario.h"
+
+namespace auvdive {
+
+// The whole file; "<path>: cannot open the <what>" if it cannot be read.
+std::string read_input_file(const std::string& path, const std::string& what);
+
+// The text as a YAML mapping (empty text: an empty mapping);
+// "<source>: not valid YAML: ..." or "<source>: expected a mapping of <what>".
+YAML::Node parse_yaml_mapping(const std::string& text, const std::string& source,
+                              const std::string& what);
+
+// The value of a --set override as YAML.
+YAML::Node parse_override_value(const Override& o);
+
+// Sets root[parts[0]][parts[1]]... = value, creating mappings on the way
+// where a key is missing or null (or a scalar, if replace_scalars). Throws
+// ScenarioError(error) where a non-mapping value is in the way.
+void set_yaml_path(YAML::Node root, const std::vector<std::string>& parts,
+                   const YAML::Node& value, bool replace_scalars, const std::string& error);
+
+}  // namespace auvdive
