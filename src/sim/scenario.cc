@@ -189,25 +189,10 @@ const std::vector<Field>& schema() {
 
 #undef AUVDIVE_REF
 
-std::string describe(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list";
-  return "a mapping";
-}
-
 std::string fmt(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.15g", v);
   return buf;
-}
-
-[[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what,
-                       const YAML::Node& got) {
-  std::ostringstream os;
-  os << source << ": " << key << ": expected " << what << ", got " << describe(got);
-  if (got.IsDefined() && got.Mark().line >= 0) os << " (line " << got.Mark().line + 1 << ")";
-  throw ScenarioError(os.str());
 }
 
 std::string range_text(const Field& f, const char* noun) {
@@ -247,7 +232,7 @@ void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::str
   switch (f.kind) {
     case Kind::kDouble: {
       const double v = read_number(n, &ok);
-      if (!ok || !in_range(f, v)) fail(source, f.path, range_text(f, "a number"), n);
+      if (!ok || !in_range(f, v)) fail_expected(source, f.path, range_text(f, "a number"), n);
       *static_cast<double*>(p) = v * f.scale;
       break;
     }
@@ -255,7 +240,7 @@ void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::str
     case Kind::kInt64: {
       const double v = read_number(n, &ok);
       if (!ok || v != std::floor(v) || !in_range(f, v)) {
-        fail(source, f.path, range_text(f, "an integer"), n);
+        fail_expected(source, f.path, range_text(f, "an integer"), n);
       }
       if (f.kind == Kind::kInt) {
         *static_cast<int*>(p) = static_cast<int>(v);
@@ -265,13 +250,13 @@ void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::str
       break;
     }
     case Kind::kString: {
-      if (!n.IsScalar()) fail(source, f.path, "a string", n);
+      if (!n.IsScalar()) fail_expected(source, f.path, "a string", n);
       const std::string v = n.Scalar();
       if (!f.choices.empty() &&
           std::find(f.choices.begin(), f.choices.end(), v) == f.choices.end()) {
         std::string what = "one of";
         for (const auto& c : f.choices) what += " '" + c + "'";
-        fail(source, f.path, what, n);
+        fail_expected(source, f.path, what, n);
       }
       *static_cast<std::string*>(p) = v;
       break;
@@ -283,7 +268,7 @@ void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::str
       } else if (v == "false" || v == "no" || v == "off") {
         *static_cast<bool*>(p) = false;
       } else {
-        fail(source, f.path, "true or false", n);
+        fail_expected(source, f.path, "true or false", n);
       }
       break;
     }
@@ -292,22 +277,23 @@ void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::str
       pts.clear();
       const double v = read_number(n, &ok);
       if (ok) {
-        if (!in_range(f, v)) fail(source, f.path, range_text(f, "a depth"), n);
+        if (!in_range(f, v)) fail_expected(source, f.path, range_text(f, "a depth"), n);
         pts.push_back({0.0, v});
         break;
       }
       const std::string what = "a depth in metres or a list of [time, depth] points";
-      if (!n.IsSequence() || n.size() == 0) fail(source, f.path, what, n);
+      if (!n.IsSequence() || n.size() == 0) fail_expected(source, f.path, what, n);
       for (size_t i = 0; i < n.size(); ++i) {
         const YAML::Node& pt = n[i];
         const std::string key = f.path + "[" + std::to_string(i) + "]";
-        if (!pt.IsSequence() || pt.size() != 2) fail(source, key, "a [time, depth] pair", pt);
+        if (!pt.IsSequence() || pt.size() != 2)
+          fail_expected(source, key, "a [time, depth] pair", pt);
         bool ok_t = false, ok_d = false;
         const double t = read_number(pt[0], &ok_t), d = read_number(pt[1], &ok_d);
-        if (!ok_t || !std::isfinite(t) || t < 0) fail(source, key, "a time >= 0 s", pt[0]);
-        if (!ok_d || !in_range(f, d)) fail(source, key, range_text(f, "a depth"), pt[1]);
+        if (!ok_t || !std::isfinite(t) || t < 0) fail_expected(source, key, "a time >= 0 s", pt[0]);
+        if (!ok_d || !in_range(f, d)) fail_expected(source, key, range_text(f, "a depth"), pt[1]);
         if (!pts.empty() && t <= pts.back().first) {
-          fail(source, key, "times in increasing order", pt[0]);
+          fail_expected(source, key, "times in increasing order", pt[0]);
         }
         pts.push_back({t, d});
       }
@@ -352,7 +338,7 @@ void walk(const YAML::Node& map, const std::string& prefix, Scenario& s,
     if (const Field* f = find_field(path)) {
       read_field(*f, it->second, s, source);
     } else if (is_prefix(path)) {
-      if (!it->second.IsMap()) fail(source, path, "a mapping of " + keys_under(path + "."),
+      if (!it->second.IsMap()) fail_expected(source, path, "a mapping of " + keys_under(path + "."),
                                     it->second);
       walk(it->second, path, s, source);
     } else {

@@ -28,21 +28,6 @@ constexpr long kMaxRuns = 100000000;
 
 // ---- messages --------------------------------------------------------------
 
-std::string describe(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list";
-  return "a mapping";
-}
-
-[[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what,
-                       const YAML::Node& got) {
-  std::ostringstream os;
-  os << source << ": " << key << ": expected " << what << ", got " << describe(got);
-  if (got.IsDefined() && got.Mark().line >= 0) os << " (line " << got.Mark().line + 1 << ")";
-  throw ScenarioError(os.str());
-}
-
 [[noreturn]] void fail_unknown(const std::string& source, const std::string& key,
                                const YAML::Node& key_node, const std::string& expected) {
   std::ostringstream os;
@@ -77,7 +62,7 @@ bool read_number(const YAML::Node& n, double* out) {
 
 double need_number(const YAML::Node& n, const std::string& source, const std::string& key) {
   double v = 0;
-  if (!read_number(n, &v)) fail(source, key, "a number", n);
+  if (!read_number(n, &v)) fail_expected(source, key, "a number", n);
   return v;
 }
 
@@ -167,7 +152,7 @@ SweepParameter parse_parameter(const std::string& key, const YAML::Node& n,
     return p;
   }
   const std::string kinds = "a plain value or a mapping with one of uniform, normal, choice, grid";
-  if (!n.IsMap() || n.size() != 1) fail(source, where, kinds, n);
+  if (!n.IsMap() || n.size() != 1) fail_expected(source, where, kinds, n);
   const std::string kind = n.begin()->first.as<std::string>();
   const YAML::Node body = n.begin()->second;
   const std::string at = where + "." + kind;
@@ -177,7 +162,7 @@ SweepParameter parse_parameter(const std::string& key, const YAML::Node& n,
     if (!body.IsMap()) {
       std::string what = "a mapping of";
       for (const auto& k : allowed) what += " " + k;
-      fail(source, at, what, body);
+      fail_expected(source, at, what, body);
     }
     for (auto it = body.begin(); it != body.end(); ++it) {
       const std::string k = it->first.as<std::string>();
@@ -194,18 +179,18 @@ SweepParameter parse_parameter(const std::string& key, const YAML::Node& n,
     p.kind = SweepDistribution::kUniform;
     p.min = need_number(body["min"], source, at + ".min");
     p.max = need_number(body["max"], source, at + ".max");
-    if (!(p.min < p.max)) fail(source, at + ".max", "a number above min", body["max"]);
+    if (!(p.min < p.max)) fail_expected(source, at + ".max", "a number above min", body["max"]);
   } else if (kind == "normal") {
     only_keys({"mean", "std", "clip"});
     p.kind = SweepDistribution::kNormal;
     p.mean = need_number(body["mean"], source, at + ".mean");
     p.std = need_number(body["std"], source, at + ".std");
-    if (!(p.std > 0)) fail(source, at + ".std", "a number > 0", body["std"]);
+    if (!(p.std > 0)) fail_expected(source, at + ".std", "a number > 0", body["std"]);
     if (body["clip"].IsDefined()) {
       const YAML::Node c = body["clip"];
       if (!c.IsSequence() || c.size() != 2 || !read_number(c[0], &p.clip_min) ||
           !read_number(c[1], &p.clip_max) || !(p.clip_min < p.clip_max)) {
-        fail(source, at + ".clip", "[min, max] with min < max", c);
+        fail_expected(source, at + ".clip", "[min, max] with min < max", c);
       }
       p.clipped = true;
       // the truncated normal is drawn by rejection: the interval must hold
@@ -213,15 +198,17 @@ SweepParameter parse_parameter(const std::string& key, const YAML::Node& n,
       const double share = 0.5 * (std::erfc((p.clip_min - p.mean) / (p.std * M_SQRT2)) -
                                   std::erfc((p.clip_max - p.mean) / (p.std * M_SQRT2)));
       if (share < 0.01) {
-        fail(source, at + ".clip", "an interval holding at least 1 % of the distribution", c);
+        fail_expected(source, at + ".clip", "an interval holding at least 1 % of the distribution",
+                      c);
       }
     }
   } else if (kind == "choice" || kind == "grid") {
-    if (!body.IsSequence() || body.size() == 0) fail(source, at, "a non-empty list of values", body);
+    if (!body.IsSequence() || body.size() == 0)
+      fail_expected(source, at, "a non-empty list of values", body);
     p.kind = kind == "choice" ? SweepDistribution::kChoice : SweepDistribution::kGrid;
     for (size_t i = 0; i < body.size(); ++i) {
       if (!body[i].IsDefined() || body[i].IsNull()) {
-        fail(source, at + "[" + std::to_string(i) + "]", "a value", body[i]);
+        fail_expected(source, at + "[" + std::to_string(i) + "]", "a value", body[i]);
       }
       p.values.push_back(flow_text(body[i]));
     }
@@ -234,12 +221,13 @@ SweepParameter parse_parameter(const std::string& key, const YAML::Node& n,
 void parse_pass(const YAML::Node& n, const std::string& source, SweepPass* pass) {
   std::string known = "require_status_ok";
   for (const auto& c : pass_criteria_table()) known += std::string(", ") + c.criterion;
-  if (!n.IsMap()) fail(source, "pass", "a mapping of " + known, n);
+  if (!n.IsMap()) fail_expected(source, "pass", "a mapping of " + known, n);
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string k = it->first.as<std::string>();
     const std::string at = "pass." + k;
     if (k == "require_status_ok") {
-      if (!read_bool(it->second, &pass->require_status_ok)) fail(source, at, "true or false", it->second);
+      if (!read_bool(it->second, &pass->require_status_ok))
+        fail_expected(source, at, "true or false", it->second);
       continue;
     }
     const auto& table = pass_criteria_table();
@@ -247,7 +235,8 @@ void parse_pass(const YAML::Node& n, const std::string& source, SweepPass* pass)
                           [&](const PassCriterionInfo& i) { return k == i.criterion; });
     if (c == table.end()) fail_unknown(source, at, it->first, known);
     double v = 0;
-    if (!read_number(it->second, &v) || v < 0) fail(source, at, "a number >= 0", it->second);
+    if (!read_number(it->second, &v) || v < 0)
+      fail_expected(source, at, "a number >= 0", it->second);
     pass->limits.push_back(PassLimit{c->criterion, c->metric, v * c->scale, v});
   }
 }
@@ -480,23 +469,24 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
                                                "seed",       "parameters",  "pass"};
     if (!keys.count(k)) fail_unknown(source, k, it->first, known);
     if ((k == "name" || k == "description") && !it->second.IsScalar()) {
-      fail(source, k, "a string", it->second);
+      fail_expected(source, k, "a string", it->second);
     }
   }
-  sw.name = root["name"].IsDefined() ? root["name"].Scalar()
-                                     : (source.empty() ? "sweep" : fs::path(source).stem().string());
-  if (sw.name.empty()) fail(source, "name", "a non-empty string", root["name"]);
+  sw.name = root["name"].IsDefined()
+                ? root["name"].Scalar()
+                : (source.empty() ? "sweep" : fs::path(source).stem().string());
+  if (sw.name.empty()) fail_expected(source, "name", "a non-empty string", root["name"]);
 
   double v = 0;
   const YAML::Node runs = root["runs"];
   if (!read_number(runs, &v) || v != std::floor(v) || v < 1 || v > kMaxRuns) {
-    fail(source, "runs", "an integer in [1, 100000000] (draws per grid point)", runs);
+    fail_expected(source, "runs", "an integer in [1, 100000000] (draws per grid point)", runs);
   }
   sw.runs = static_cast<long>(v);
   if (root["seed"].IsDefined()) {
     const YAML::Node s = root["seed"];
     if (!read_number(s, &v) || v != std::floor(v) || v < 0 || v > kMaxSeed) {
-      fail(source, "seed", "an integer in [0, 9e15]", s);
+      fail_expected(source, "seed", "an integer in [0, 9e15]", s);
     }
     sw.seed = static_cast<std::uint64_t>(v);
   }
@@ -520,8 +510,9 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
     sw.base_source = source;
     sw.base_inline = true;
   } else {
-    fail(source, "base", "a scenario file (relative to the sweep file) or a mapping of scenario keys",
-         base);
+    fail_expected(source, "base",
+                  "a scenario file (relative to the sweep file) or a mapping of scenario keys",
+                  base);
   }
   try {
     sw.base_yaml = scenario_to_yaml(parse_scenario(base_text, sw.base_source, sw.base_overrides));
@@ -540,7 +531,7 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
   // parameters
   const YAML::Node params = root["parameters"];
   if (params.IsDefined() && !params.IsNull()) {
-    if (!params.IsMap()) fail(source, "parameters", "a mapping of scenario keys", params);
+    if (!params.IsMap()) fail_expected(source, "parameters", "a mapping of scenario keys", params);
     std::set<std::string> seen;
     for (auto it = params.begin(); it != params.end(); ++it) {
       const std::string key = it->first.as<std::string>();
@@ -564,7 +555,8 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
   }
 
   // pass criteria
-  if (root["pass"].IsDefined() && !root["pass"].IsNull()) parse_pass(root["pass"], source, &sw.pass);
+  if (root["pass"].IsDefined() && !root["pass"].IsNull())
+    parse_pass(root["pass"], source, &sw.pass);
   return sw;
 }
 
@@ -659,7 +651,8 @@ std::string reproduce_command(const Sweep& sw, const SweepRun& run) {
     return cmd;
   }
   cmd = "auvdive run " + shell_quote(sw.base_source);
-  for (const Override& o : sw.base_overrides) cmd += " --set " + shell_quote(o.path + "=" + o.value);
+  for (const Override& o : sw.base_overrides)
+    cmd += " --set " + shell_quote(o.path + "=" + o.value);
   for (const Override& o : run.overrides) cmd += " --set " + shell_quote(o.path + "=" + o.value);
   return cmd;
 }

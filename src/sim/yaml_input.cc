@@ -26,6 +26,21 @@ YAML::Node parse_yaml_mapping(const std::string& text, const std::string& source
   return root;
 }
 
+std::string describe_yaml(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  return "a mapping";
+}
+
+void fail_expected(const std::string& source, const std::string& key, const std::string& what,
+                   const YAML::Node& got) {
+  std::ostringstream os;
+  os << source << ": " << key << ": expected " << what << ", got " << describe_yaml(got);
+  if (got.IsDefined() && got.Mark().line >= 0) os << " (line " << got.Mark().line + 1 << ")";
+  throw ScenarioError(os.str());
+}
+
 YAML::Node parse_override_value(const Override& o) {
   try {
     return YAML::Load(o.value);
@@ -34,8 +49,8 @@ YAML::Node parse_override_value(const Override& o) {
   }
 }
 
-void set_yaml_path(YAML::Node root, const std::vector<std::string>& parts,
-                   const YAML::Node& value, bool replace_scalars, const std::string& error) {
+void set_yaml_path(YAML::Node root, const std::vector<std::string>& parts, const YAML::Node& value,
+                   bool replace_scalars, const std::string& error) {
   // Rebuild the chain of maps (yaml-cpp nodes are references).
   std::vector<YAML::Node> chain{root};
   for (size_t i = 0; i + 1 < parts.size(); ++i) {

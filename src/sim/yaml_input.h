@@ -20,13 +20,21 @@ std::string read_input_file(const std::string& path, const std::string& what);
 YAML::Node parse_yaml_mapping(const std::string& text, const std::string& source,
                               const std::string& what);
 
+// What a node is, for messages: 'text', a list, a mapping, nothing.
+std::string describe_yaml(const YAML::Node& n);
+
+// Throws "<source>: <key>: expected <what>, got <describe_yaml(got)>
+// (line N)".
+[[noreturn]] void fail_expected(const std::string& source, const std::string& key,
+                                const std::string& what, const YAML::Node& got);
+
 // The value of a --set override as YAML.
 YAML::Node parse_override_value(const Override& o);
 
 // Sets root[parts[0]][parts[1]]... = value, creating mappings on the way
 // where a key is missing or null (or a scalar, if replace_scalars). Throws
 // ScenarioError(error) where a non-mapping value is in the way.
-void set_yaml_path(YAML::Node root, const std::vector<std::string>& parts,
-                   const YAML::Node& value, bool replace_scalars, const std::string& error);
+void set_yaml_path(YAML::Node root, const std::vector<std::string>& parts, const YAML::Node& value,
+                   bool replace_scalars, const std::string& error);
 
 }  // namespace auvdive

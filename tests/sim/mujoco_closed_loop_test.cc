@@ -17,7 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kScenario = std::string(AUVDIVE_SOURCE_DIR) + "/scenarios/dolphin_sea_state_3.yaml";
+const std::string kScenario =
+    std::string(AUVDIVE_SOURCE_DIR) + "/scenarios/dolphin_sea_state_3.yaml";
 
 Scenario main_job(const std::vector<Override>& sets) { return load_scenario(kScenario, sets); }
 
