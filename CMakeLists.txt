@@ -28,6 +28,12 @@ endif()
 if(AUVDIVE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 under the sanitizers reports false -Wmaybe-uninitialized inside
+  # libstdc++ (std::regex's std::function states); the warning stays on in
+  # the normal build, which -Werror checks.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # --- dependencies: every one a Debian 12 package (scripts/setup) ----------
