@@ -14,6 +14,22 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
+void validate_prediction_settings(const char* who, const DiveModel& m, double period,
+                                  double soft_penalty) {
+  const std::string w = std::string(who) + ": ";
+  if (!m.A.allFinite() || !m.B.allFinite() || !m.C.allFinite() || !m.g_coef.allFinite()) {
+    throw std::invalid_argument(w + "the prediction model is not finite");
+  }
+  if (!(std::abs(m.Ts - period) <= 1e-9 * period)) {
+    throw std::invalid_argument(w + "the model's Ts (" + std::to_string(m.Ts) +
+                                " s) must equal the control period (" + std::to_string(period) +
+                                " s)");
+  }
+  if (!std::isfinite(soft_penalty) || !(soft_penalty > 0.0)) {
+    throw std::invalid_argument(w + "soft_penalty must be finite and positive");
+  }
+}
+
 void validate_horizon(const HorizonSpec& s) {
   require(s.horizon >= 1, "horizon must be at least 1 (got " + std::to_string(s.horizon) + ")");
   require(

@@ -34,6 +34,27 @@ struct HorizonSpec {
 // Throws std::invalid_argument naming the offending field.
 void validate_horizon(const HorizonSpec& spec);
 
+// The horizon part of a predictive controller's settings (PcNmolConfig,
+// NpcConfig: the fields of HorizonSpec under the same names).
+template <class Config>
+HorizonSpec horizon_spec_of(const Config& c) {
+  HorizonSpec s;
+  s.horizon = c.horizon;
+  s.control_horizon = c.control_horizon;
+  s.output_weight = c.output_weight;
+  s.input_weight = c.input_weight;
+  s.actuator = c.actuator;
+  s.outputs = c.outputs;
+  s.period = c.period;
+  return s;
+}
+
+// What every predictive controller checks of its prediction model: finite
+// matrices, Ts equal to the control period, a finite positive soft-bound
+// penalty. Throws std::invalid_argument prefixed by `who` ("npc: ...").
+void validate_prediction_settings(const char* who, const DiveModel& model, double period,
+                                  double soft_penalty);
+
 // y_ref[2i..2i+1] = reference(t + (i+1) Ts), i = 0..Np-1: the preview that
 // goes with Y. Throws std::invalid_argument if the reference is empty.
 void stack_reference(const HorizonSpec& spec, const ReferenceFn& reference, double t,

@@ -15,17 +15,7 @@ constexpr double kMinFeasibilityTolerance = 1e-9;
 
 }  // namespace
 
-HorizonSpec NpcConfig::horizon_spec() const {
-  HorizonSpec s;
-  s.horizon = horizon;
-  s.control_horizon = control_horizon;
-  s.output_weight = output_weight;
-  s.input_weight = input_weight;
-  s.actuator = actuator;
-  s.outputs = outputs;
-  s.period = period;
-  return s;
-}
+HorizonSpec NpcConfig::horizon_spec() const { return horizon_spec_of(*this); }
 
 void predict_nonlinear(const DiveModel& model, const HorizonSpec& spec, const Vector4& x0,
                        const Vector2& u_prev, const Eigen::Ref<const Eigen::VectorXd>& dU,
@@ -164,18 +154,7 @@ NpcController::NpcController(NpcConfig config)
     : cfg_(std::move(config)), spec_(cfg_.horizon_spec()) {
   // Validate everything a step relies on.
   validate_horizon(spec_);
-  const DiveModel& m = cfg_.model;
-  if (!m.A.allFinite() || !m.B.allFinite() || !m.C.allFinite() || !m.g_coef.allFinite()) {
-    throw std::invalid_argument("npc: the prediction model is not finite");
-  }
-  if (!(std::abs(m.Ts - cfg_.period) <= 1e-9 * cfg_.period)) {
-    throw std::invalid_argument("npc: the model's Ts (" + std::to_string(m.Ts) +
-                                " s) must equal the control period (" +
-                                std::to_string(cfg_.period) + " s)");
-  }
-  if (!std::isfinite(cfg_.soft_penalty) || !(cfg_.soft_penalty > 0.0)) {
-    throw std::invalid_argument("npc: soft_penalty must be finite and positive");
-  }
+  validate_prediction_settings("npc", cfg_.model, cfg_.period, cfg_.soft_penalty);
   if (cfg_.max_iterations < 1) throw std::invalid_argument("npc: max_iterations must be >= 1");
   if (!std::isfinite(cfg_.max_time) || cfg_.max_time < 0.0) {
     throw std::invalid_argument("npc: max_time must be finite and >= 0");
@@ -188,7 +167,7 @@ NpcController::NpcController(NpcConfig config)
   const int Np = spec_.horizon;
   num_moves_ = spec_.num_moves();
   num_deflection_rows_ = 4 * spec_.control_horizon;
-  CB_ = m.C * m.B;
+  CB_ = cfg_.model.C * cfg_.model.B;
   free_outputs_.clear();
   for (int o = 0; o < 2 * Np; ++o) {
     if (o < 2 && CB_.row(o).isZero(0.0)) continue;

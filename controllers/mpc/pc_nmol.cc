@@ -18,17 +18,7 @@ constexpr double kSoftThreshold = 1e-6;
 
 }  // namespace
 
-HorizonSpec PcNmolConfig::horizon_spec() const {
-  HorizonSpec s;
-  s.horizon = horizon;
-  s.control_horizon = control_horizon;
-  s.output_weight = output_weight;
-  s.input_weight = input_weight;
-  s.actuator = actuator;
-  s.outputs = outputs;
-  s.period = period;
-  return s;
-}
+HorizonSpec PcNmolConfig::horizon_spec() const { return horizon_spec_of(*this); }
 
 bool parse_qp_solver(const char* name, QpBackend* out) {
   return parse_qp_backend(name, out);
@@ -38,18 +28,7 @@ PcNmolController::PcNmolController(PcNmolConfig config)
     : cfg_(std::move(config)), spec_(cfg_.horizon_spec()) {
   // Validate everything a step relies on.
   validate_horizon(spec_);
-  const DiveModel& m = cfg_.model;
-  if (!m.A.allFinite() || !m.B.allFinite() || !m.C.allFinite() || !m.g_coef.allFinite()) {
-    throw std::invalid_argument("pc-nmol: the prediction model is not finite");
-  }
-  if (!(std::abs(m.Ts - cfg_.period) <= 1e-9 * cfg_.period)) {
-    throw std::invalid_argument("pc-nmol: the model's Ts (" + std::to_string(m.Ts) +
-                                " s) must equal the control period (" +
-                                std::to_string(cfg_.period) + " s)");
-  }
-  if (!std::isfinite(cfg_.soft_penalty) || !(cfg_.soft_penalty > 0.0)) {
-    throw std::invalid_argument("pc-nmol: soft_penalty must be finite and positive");
-  }
+  validate_prediction_settings("pc-nmol", cfg_.model, cfg_.period, cfg_.soft_penalty);
   HildrethSettings hildreth;
   hildreth.max_iterations = cfg_.hildreth_max_iterations;
   hildreth.tolerance = cfg_.hildreth_tolerance;

@@ -18,7 +18,6 @@ const std::string kModel = std::string(AUVDIVE_SOURCE_DIR) + "/models/dolphin_mk
 
 MujocoPlantConfig config(double speed = 1.832) {
   MujocoPlantConfig c;
-  c.integrator = "euler";
   c.model_path = kModel;
   c.speed = speed;
   return c;
