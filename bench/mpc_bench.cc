@@ -13,7 +13,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <vector>
@@ -21,31 +20,15 @@
 #include "controllers/mpc/pc_nmol.h"
 #include "src/model/paper_model.h"
 #include "src/model/paper_plant.h"
+#include "tests/mpc/allocation_counter.h"
+#include "tests/mpc/owned_qp.h"
 
-// Heap allocations are counted by wrapping glibc's malloc (not under the
-// sanitizers, which bring their own).
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-namespace {
-std::atomic<long> g_allocations{0};
-}
-extern "C" void* __libc_malloc(size_t size);
-extern "C" void* malloc(size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-#define AUVDIVE_COUNT_ALLOCATIONS 1
-#endif
 
 namespace auvdive {
 namespace {
 
-long allocations() {
-#ifdef AUVDIVE_COUNT_ALLOCATIONS
-  return g_allocations.load(std::memory_order_relaxed);
-#else
-  return -1;
-#endif
-}
+using testing::heap_allocations;
+using testing::OwnedQp;
 
 struct Sample {
   double t;
@@ -105,7 +88,7 @@ void BM_PcNmolStep(benchmark::State& state, QpBackend backend) {
   // One pass untimed, so every buffer has its final size.
   for (const Sample& s : run) controller.step({s.t, s.x_hat, s.u_prev, &reference()});
   controller.reset();
-  const long allocations_before = allocations();
+  const long allocations_before = heap_allocations();
   for (auto _ : state) {
     const Sample& s = run[k];
     const auto t0 = std::chrono::steady_clock::now();
@@ -128,7 +111,7 @@ void BM_PcNmolStep(benchmark::State& state, QpBackend backend) {
       state.ResumeTiming();
     }
   }
-  const long allocated = allocations() - allocations_before;
+  const long allocated = heap_allocations() - allocations_before;
   state.counters["median_us"] = percentile(all_us, 0.5);
   state.counters["p99_us"] = percentile(all_us, 0.99);
   state.counters["qp_median_us"] = percentile(qp_us, 0.5);
@@ -139,31 +122,15 @@ void BM_PcNmolStep(benchmark::State& state, QpBackend backend) {
 }
 
 // The QPs of the recorded run, as the controller built them.
-struct CapturedQp {
-  Eigen::MatrixXd E;
-  Eigen::VectorXd F;
-  Eigen::MatrixXd M;
-  Eigen::VectorXd gamma;
-  int soft_begin, soft_end;
-  double soft_penalty;
-  QpProblem view() const {
-    QpProblem p{E, F, M, gamma};
-    p.soft_begin = soft_begin;
-    p.soft_end = soft_end;
-    p.soft_penalty = soft_penalty;
-    return p;
-  }
-};
-
-const std::vector<CapturedQp>& captured_qps() {
-  static const std::vector<CapturedQp> qps = [] {
-    std::vector<CapturedQp> out;
+const std::vector<OwnedQp>& captured_qps() {
+  static const std::vector<OwnedQp> qps = [] {
+    std::vector<OwnedQp> out;
     PcNmolController controller(paper_config(QpBackend::kActiveSet));
     for (const Sample& s : recorded_run()) {
       controller.step({s.t, s.x_hat, s.u_prev, &reference()});
       if (controller.last_step_solved_qp()) {
         const QpProblem p = controller.last_qp();
-        out.push_back({p.E, p.F, p.M, p.gamma, p.soft_begin, p.soft_end, p.soft_penalty});
+        out.push_back(OwnedQp::copy_of(p));
       }
     }
     return out;
@@ -173,7 +140,7 @@ const std::vector<CapturedQp>& captured_qps() {
 
 // A backend alone (factorization and solve, cold start) on the run's QPs.
 void BM_QpSolve(benchmark::State& state, QpBackend backend) {
-  const std::vector<CapturedQp>& qps = captured_qps();
+  const std::vector<OwnedQp>& qps = captured_qps();
   auto solver = make_qp_solver(backend);
   QpResult result;
   std::vector<double> us_list;
@@ -181,7 +148,7 @@ void BM_QpSolve(benchmark::State& state, QpBackend backend) {
   long capped = 0, solves = 0;
   size_t k = 0;
   for (auto _ : state) {
-    const CapturedQp& q = qps[k];
+    const OwnedQp& q = qps[k];
     const QpProblem p = q.view();
     const auto t0 = std::chrono::steady_clock::now();
     solver->solve(p, &result);

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -10,21 +9,9 @@
 
 #include "controllers/mpc/active_set.h"
 #include "controllers/mpc/hildreth.h"
+#include "tests/mpc/allocation_counter.h"
 #include "tests/mpc/qp_fixtures.h"
 
-// Heap allocations are counted by wrapping glibc's malloc (not under the
-// sanitizers, which bring their own).
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-namespace {
-std::atomic<long> g_allocations{0};
-}
-extern "C" void* __libc_malloc(size_t size);
-extern "C" void* malloc(size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-#define AUVDIVE_COUNT_ALLOCATIONS 1
-#endif
 
 namespace auvdive {
 namespace {
@@ -478,18 +465,18 @@ TEST(PcNmol, StepsAllocateNothingOnceRunning) {
     controller.reset();
     long allocated = 0;
     for (const ClosedLoopSample& s : samples) {
-      const long before = g_allocations.load();
+      const long before = testing::heap_allocations();
       const ControlOutput out = controller.step({s.t, s.x, u_prev, &ref});
-      allocated += g_allocations.load() - before;
+      allocated += testing::heap_allocations() - before;
       u_prev = slew_and_saturate(u_prev, out.u, controller.config().actuator, 0.1);
     }
     EXPECT_EQ(allocated, 0) << qp_backend_name(backend);
   }
   // The counter does see heap work.
-  const long before = g_allocations.load();
+  const long before = testing::heap_allocations();
   Eigen::VectorXd probe = Eigen::VectorXd::LinSpaced(1000, 0.0, 1.0);
   EXPECT_NEAR(probe.sum(), 500.0, 1e-9);
-  EXPECT_GT(g_allocations.load(), before);
+  EXPECT_GT(testing::heap_allocations(), before);
 #else
   GTEST_SKIP() << "allocation counting needs glibc without sanitizers";
 #endif

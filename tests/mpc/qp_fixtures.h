@@ -14,28 +14,9 @@
 #include "controllers/mpc/qp.h"
 #include "src/model/paper_model.h"
 #include "src/model/paper_plant.h"
+#include "tests/mpc/owned_qp.h"
 
 namespace auvdive::testing {
-
-// A QP that owns its data.
-struct OwnedQp {
-  Eigen::MatrixXd E;
-  Eigen::VectorXd F;
-  Eigen::MatrixXd M;
-  Eigen::VectorXd gamma;
-  int soft_begin = 0, soft_end = 0;
-  double soft_penalty = 0.0;
-  QpProblem view() const {
-    QpProblem p{E, F, M, gamma};
-    p.soft_begin = soft_begin;
-    p.soft_end = soft_end;
-    p.soft_penalty = soft_penalty;
-    return p;
-  }
-  static OwnedQp copy_of(const QpProblem& p) {
-    return {p.E, p.F, p.M, p.gamma, p.soft_begin, p.soft_end, p.soft_penalty};
-  }
-};
 
 // E = A'A + 0.1 I, Gaussian F and M, gamma = M x0 + slack with slack >= 0
 // and a share `tight` of the rows exactly active at x0 (degenerate vertices).
