@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "bench/paper_run.h"
 #include "controllers/mpc/pc_nmol.h"
 #include "src/model/paper_model.h"
 #include "src/model/paper_plant.h"
@@ -27,54 +28,19 @@
 namespace auvdive {
 namespace {
 
+using bench::percentile;
+using bench::recorded_run;
+using bench::reference;
+using bench::Sample;
+
 using testing::heap_allocations;
 using testing::OwnedQp;
-
-struct Sample {
-  double t;
-  Vector4 x_hat;
-  Vector2 u_prev;
-};
 
 PcNmolConfig paper_config(QpBackend backend) {
   PcNmolConfig c;
   c.model = paper_model();
   c.qp_solver = backend;
   return c;
-}
-
-const ReferenceFn& reference() {
-  static const ReferenceFn ref = [](double) { return Vector2(3.5, 0.0); };
-  return ref;
-}
-
-// The recorded run: the active-set controller on the paper plant from rest.
-const std::vector<Sample>& recorded_run() {
-  static const std::vector<Sample> run = [] {
-    std::vector<Sample> samples;
-    PcNmolController controller(paper_config(QpBackend::kActiveSet));
-    PaperPlantConfig pc;
-    pc.model = paper_model();
-    PaperModelPlant plant(pc);
-    plant.reset(Vector4::Zero());
-    Vector2 u_prev = Vector2::Zero();
-    for (int k = 0; k <= 600; ++k) {
-      const Sample s{k * 0.1, plant.state(), u_prev};
-      samples.push_back(s);
-      const ControlOutput out = controller.step({s.t, s.x_hat, s.u_prev, &reference()});
-      u_prev = slew_and_saturate(u_prev, out.u, pc.limits, 0.1);
-      plant.advance(out.u, 0.1);
-    }
-    return samples;
-  }();
-  return run;
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
 }
 
 void BM_PcNmolStep(benchmark::State& state, QpBackend backend) {

@@ -20,6 +20,7 @@
 #include <numeric>
 #include <vector>
 
+#include "bench/paper_run.h"
 #include "controllers/mpc/npc.h"
 #include "controllers/mpc/pc_nmol.h"
 #include "src/model/paper_model.h"
@@ -28,11 +29,10 @@
 namespace auvdive {
 namespace {
 
-struct Sample {
-  double t;
-  Vector4 x_hat;
-  Vector2 u_prev;
-};
+using bench::percentile;
+using bench::recorded_run;
+using bench::reference;
+using bench::Sample;
 
 PcNmolConfig pc_nmol_config() {
   PcNmolConfig c;
@@ -45,40 +45,6 @@ NpcConfig npc_config() {
   NpcConfig c;
   c.model = paper_model();
   return c;
-}
-
-const ReferenceFn& reference() {
-  static const ReferenceFn ref = [](double) { return Vector2(3.5, 0.0); };
-  return ref;
-}
-
-// The recorded run: PC-NMOL on the paper plant from rest.
-const std::vector<Sample>& recorded_run() {
-  static const std::vector<Sample> run = [] {
-    std::vector<Sample> samples;
-    PcNmolController controller(pc_nmol_config());
-    PaperPlantConfig pc;
-    pc.model = paper_model();
-    PaperModelPlant plant(pc);
-    plant.reset(Vector4::Zero());
-    Vector2 u_prev = Vector2::Zero();
-    for (int k = 0; k <= 600; ++k) {
-      const Sample s{k * 0.1, plant.state(), u_prev};
-      samples.push_back(s);
-      const ControlOutput out = controller.step({s.t, s.x_hat, s.u_prev, &reference()});
-      plant.advance(out.u, 0.1);
-      u_prev = plant.fins();
-    }
-    return samples;
-  }();
-  return run;
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
 }
 
 template <typename F>
