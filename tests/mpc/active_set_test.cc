@@ -168,17 +168,11 @@ TEST(ActiveSet, KktHoldsOnTheClosedLoopQps) {
   }
 }
 
-// min 1/2 (x - 2)^2 with the soft row x <= 1: the row holds (x = 1,
-// lambda = 1) while rho >= 1 and gives way (x = 2 - rho, lambda = rho) below.
+// testing::one_soft_row_qp: the row holds while rho >= 1, gives way below.
 TEST(ActiveSet, OneSoftRowHoldsOrGivesWayAtItsPenalty) {
-  Eigen::MatrixXd E = Eigen::MatrixXd::Ones(1, 1);
-  Eigen::VectorXd F = Eigen::VectorXd::Constant(1, -2.0), gamma = Eigen::VectorXd::Ones(1);
-  Eigen::MatrixXd M = Eigen::MatrixXd::Ones(1, 1);
   for (double rho : {0.25, 0.5, 0.999, 1.5, 10.0}) {
-    QpProblem p{E, F, M, gamma};
-    p.soft_begin = 0;
-    p.soft_end = 1;
-    p.soft_penalty = rho;
+    const testing::OwnedQp q = testing::one_soft_row_qp(rho);
+    const QpProblem p = q.view();
     QpResult r;
     ActiveSetSolver().solve(p, &r);
     ASSERT_EQ(r.status, QpStatus::kOptimal);

@@ -171,14 +171,9 @@ TEST(Hildreth, WarmStartFromTheOptimumConvergesAtOnce) {
 }
 
 TEST(Hildreth, OneSoftRowHoldsOrGivesWayAtItsPenalty) {
-  Eigen::MatrixXd E = Eigen::MatrixXd::Ones(1, 1);
-  Eigen::VectorXd F = Eigen::VectorXd::Constant(1, -2.0), gamma = Eigen::VectorXd::Ones(1);
-  Eigen::MatrixXd M = Eigen::MatrixXd::Ones(1, 1);
   for (double rho : {0.25, 0.5, 1.5, 10.0}) {
-    QpProblem p{E, F, M, gamma};
-    p.soft_begin = 0;
-    p.soft_end = 1;
-    p.soft_penalty = rho;
+    const testing::OwnedQp q = testing::one_soft_row_qp(rho);
+    const QpProblem p = q.view();
     QpResult r;
     HildrethSolver().solve(p, &r);
     ASSERT_EQ(r.status, QpStatus::kOptimal);

@@ -18,6 +18,15 @@
 
 namespace auvdive::testing {
 
+// min 1/2 (x - 2)^2 with the one soft row x <= 1 at penalty rho: the row
+// holds (x = 1, lambda = 1) while rho >= 1 and gives way (x = 2 - rho,
+// lambda = rho) below.
+inline OwnedQp one_soft_row_qp(double rho) {
+  OwnedQp q{Eigen::MatrixXd::Ones(1, 1), Eigen::VectorXd::Constant(1, -2.0),
+            Eigen::MatrixXd::Ones(1, 1), Eigen::VectorXd::Ones(1), 0, 1, rho};
+  return q;
+}
+
 // E = A'A + 0.1 I, Gaussian F and M, gamma = M x0 + slack with slack >= 0
 // and a share `tight` of the rows exactly active at x0 (degenerate vertices).
 inline OwnedQp random_feasible_qp(std::mt19937& rng, int n, int m, double tight = 0.3) {
