@@ -24,7 +24,6 @@
 #include "tests/mpc/allocation_counter.h"
 #include "tests/mpc/owned_qp.h"
 
-
 namespace auvdive {
 namespace {
 

@@ -43,11 +43,11 @@ class TruthObserver final : public Observer {
 // Status of one controller step; QP-based controllers fill it in, others
 // report kOptimal.
 enum class SolveStatus {
-  kOptimal,      // solved to tolerance, every constraint holds
-  kSoft,         // output bounds were relaxed (slack > 0), inputs and rates hard
-  kApproximate,  // iteration cap reached; see max_violation
-  kInfeasible,   // hard bounds contradict each other; a safe move was applied
-  kFallback,     // the solver failed; the previous plan's next move was applied
+  kOptimal,        // solved to tolerance, every constraint holds
+  kSoft,           // output bounds were relaxed (slack > 0), inputs and rates hard
+  kApproximate,    // iteration cap reached; see max_violation
+  kInfeasible,     // hard bounds contradict each other; a safe move was applied
+  kFallback,       // the solver failed; the previous plan's next move was applied
   kUnconstrained,  // the unconstrained optimum satisfied every constraint
 };
 const char* solve_status_name(SolveStatus s);
@@ -56,17 +56,17 @@ const char* solve_status_name(SolveStatus s);
 using ReferenceFn = std::function<Vector2(double t)>;
 
 struct ControlInput {
-  double t = 0.0;            // time of sample k [s]
-  Vector4 x_hat;             // estimate at k (SNAME)
-  Vector2 u_prev;            // input applied over [k-1, k) ([bow, stern], rad)
+  double t = 0.0;                          // time of sample k [s]
+  Vector4 x_hat;                           // estimate at k (SNAME)
+  Vector2 u_prev;                          // input applied over [k-1, k) ([bow, stern], rad)
   const ReferenceFn* reference = nullptr;  // reference at any time (preview)
 };
 
 struct ControlOutput {
   Vector2 u = Vector2::Zero();  // input to apply over [k, k+1)
   SolveStatus status = SolveStatus::kOptimal;
-  int iterations = 0;           // QP / SQP iterations this sample
-  double max_violation = 0.0;   // largest constraint violation of the returned plan
+  int iterations = 0;          // QP / SQP iterations this sample
+  double max_violation = 0.0;  // largest constraint violation of the returned plan
 };
 
 // Limits every controller respects, in SI units (radians).

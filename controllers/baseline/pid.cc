@@ -10,8 +10,9 @@ PidController::PidController(PidConfig config) : cfg_(std::move(config)) {
   const DiveModel& m = cfg_.model;
   const Matrix2 Bwq = m.B.topRows<2>() / m.Ts;
   if (std::abs(Bwq.determinant()) < 1e-12) {
-    throw std::invalid_argument("pid: the elevators cannot set heave and pitch independently "
-                                "(singular input matrix)");
+    throw std::invalid_argument(
+        "pid: the elevators cannot set heave and pitch independently "
+        "(singular input matrix)");
   }
   alloc_ = Bwq.inverse();
   depth_rate_ = (m.A.row(kDepth) - Matrix4::Identity().row(kDepth)) / m.Ts;

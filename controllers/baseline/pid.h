@@ -32,7 +32,7 @@ class PidController final : public Controller {
 
  private:
   PidConfig cfg_;
-  Matrix2 alloc_;      // inverse of the elevators' [heave; pitch] accelerations per rad
+  Matrix2 alloc_;                  // inverse of the elevators' [heave; pitch] accelerations per rad
   Eigen::RowVector4d depth_rate_;  // dz/dt = depth_rate_ x
   double integral_ = 0.0;
 };

@@ -15,7 +15,9 @@ constexpr double kMinFeasibilityTolerance = 1e-9;
 
 }  // namespace
 
-HorizonSpec NpcConfig::horizon_spec() const { return horizon_spec_of(*this); }
+HorizonSpec NpcConfig::horizon_spec() const {
+  return horizon_spec_of(*this);
+}
 
 void predict_nonlinear(const DiveModel& model, const HorizonSpec& spec, const Vector4& x0,
                        const Vector2& u_prev, const Eigen::Ref<const Eigen::VectorXd>& dU,

@@ -153,7 +153,7 @@ class NpcController final : public Controller {
 
   NpcConfig cfg_;
   HorizonSpec spec_;
-  int num_moves_ = 0;  // 2 Nu
+  int num_moves_ = 0;             // 2 Nu
   Matrix2 CB_ = Matrix2::Zero();  // C B: zero rows mean y(k+1) does not depend on dU
   // Output rows that depend on dU (index into Y), and rows in the programs.
   std::vector<int> free_outputs_;

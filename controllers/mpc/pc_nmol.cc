@@ -18,7 +18,9 @@ constexpr double kSoftThreshold = 1e-6;
 
 }  // namespace
 
-HorizonSpec PcNmolConfig::horizon_spec() const { return horizon_spec_of(*this); }
+HorizonSpec PcNmolConfig::horizon_spec() const {
+  return horizon_spec_of(*this);
+}
 
 bool parse_qp_solver(const char* name, QpBackend* out) {
   return parse_qp_backend(name, out);

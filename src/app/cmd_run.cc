@@ -51,15 +51,15 @@ int run_command(const RunArgs& a) {
   if (!a.quiet) {
     const auto& m = r.metrics;
     std::printf("%s: %s\n", s.name.c_str(), r.status.c_str());
-    std::printf("  depth IAE %.3f m s, settling time %s, depth RMSE after %.0f s %.4f m\n",
-                m.depth_iae,
-                std::isfinite(m.settling_time) ? (std::to_string(m.settling_time) + " s").c_str()
-                                               : "never",
-                s.metrics.steady_start, m.depth_rmse_settled);
-    std::printf("  max |pitch| %.2f deg, max |bow| %.2f deg, max |stern| %.2f deg, "
-                "constraint violations %d\n",
-                m.max_abs_pitch * 180 / M_PI, m.max_abs_bow * 180 / M_PI,
-                m.max_abs_stern * 180 / M_PI, m.constraint_violations);
+    std::printf(
+        "  depth IAE %.3f m s, settling time %s, depth RMSE after %.0f s %.4f m\n", m.depth_iae,
+        std::isfinite(m.settling_time) ? (std::to_string(m.settling_time) + " s").c_str() : "never",
+        s.metrics.steady_start, m.depth_rmse_settled);
+    std::printf(
+        "  max |pitch| %.2f deg, max |bow| %.2f deg, max |stern| %.2f deg, "
+        "constraint violations %d\n",
+        m.max_abs_pitch * 180 / M_PI, m.max_abs_bow * 180 / M_PI, m.max_abs_stern * 180 / M_PI,
+        m.constraint_violations);
     std::printf("  wrote %s\n", opt.out_dir.c_str());
   }
   int render_status = 0;
@@ -70,7 +70,8 @@ int run_command(const RunArgs& a) {
     render_status = render::render_run_directory(opt.out_dir, ro);
   }
   if (!r.ok) {
-    std::fprintf(stderr, "auvdive run: %s: the run stopped: %s (files up to that point are in %s)\n",
+    std::fprintf(stderr,
+                 "auvdive run: %s: the run stopped: %s (files up to that point are in %s)\n",
                  a.scenario.c_str(), r.status.c_str(), opt.out_dir.c_str());
     return 1;
   }

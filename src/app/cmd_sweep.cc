@@ -82,7 +82,8 @@ int sweep_command(const SweepArgs& a) {
   if (a.only >= 0) return run_one(sw, a);
 
   SweepOptions opt;
-  opt.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  opt.jobs =
+      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!a.shard.empty()) parse_shard(a.shard, &opt.shard_index, &opt.shard_count);
   opt.out_dir = a.out.empty() ? "renders/" + sw.name : a.out;
   opt.quiet = a.quiet;
@@ -93,17 +94,19 @@ int sweep_command(const SweepArgs& a) {
   }
   if (!a.quiet) {
     const auto& s = r.summary;
-    std::printf("%s: %ld runs in this shard (%ld resumed, %ld run now) in %.1f s; %ld of %ld "
-                "runs of the sweep done, pass rate %s\n",
-                sw.name.c_str(), r.shard_runs, r.resumed, r.executed, r.wall_time_s,
-                s["completed"].get<long>(), s["total_runs"].get<long>(),
-                percent(s["pass_rate"]).c_str());
+    std::printf(
+        "%s: %ld runs in this shard (%ld resumed, %ld run now) in %.1f s; %ld of %ld "
+        "runs of the sweep done, pass rate %s\n",
+        sw.name.c_str(), r.shard_runs, r.resumed, r.executed, r.wall_time_s,
+        s["completed"].get<long>(), s["total_runs"].get<long>(), percent(s["pass_rate"]).c_str());
     print_rates(s);
     std::printf("  wrote %s\n", opt.out_dir.c_str());
   }
   if (r.errors > 0) {
-    std::fprintf(stderr, "auvdive sweep: %ld runs could not be run (status \"error: ...\" in %s/runs.jsonl)\n",
-                 r.errors, opt.out_dir.c_str());
+    std::fprintf(
+        stderr,
+        "auvdive sweep: %ld runs could not be run (status \"error: ...\" in %s/runs.jsonl)\n",
+        r.errors, opt.out_dir.c_str());
     return 1;
   }
   return 0;
@@ -116,7 +119,8 @@ void register_sweep(CLI::App& app, int* exit_code) {
   cmd->add_option("sweep", args->sweep, "Sweep file (YAML)")->required();
   cmd->add_option("--jobs,-j", args->jobs, "Threads (default: the hardware's)")
       ->check(CLI::Range(1, 1024));
-  cmd->add_option("--shard", args->shard, "Run only the share I of N: indices with index % N == I-1");
+  cmd->add_option("--shard", args->shard,
+                  "Run only the share I of N: indices with index % N == I-1");
   cmd->add_option("--out", args->out, "Results directory (default renders/<sweep name>)");
   cmd->add_option("--set", args->sets,
                   "Override a sweep key (runs=10) or a base scenario key (base.duration=20); "
@@ -145,8 +149,7 @@ int merge_command(const MergeArgs& a) {
     const auto& s = r.summary;
     std::printf("%s: merged %zu directories: %ld of %ld runs, pass rate %s\n",
                 s["sweep"].get<std::string>().c_str(), a.dirs.size(), s["completed"].get<long>(),
-                s["total_runs"].get<long>(),
-                percent(s["pass_rate"]).c_str());
+                s["total_runs"].get<long>(), percent(s["pass_rate"]).c_str());
     print_rates(s);
     std::printf("  wrote %s\n", a.out.c_str());
   }

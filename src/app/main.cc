@@ -21,11 +21,14 @@ std::vector<Entry>& registry() {
 
 }  // namespace
 
-CommandRegistrar::CommandRegistrar(int order, RegisterFn fn) { registry().push_back({order, fn}); }
+CommandRegistrar::CommandRegistrar(int order, RegisterFn fn) {
+  registry().push_back({order, fn});
+}
 
 std::vector<RegisterFn> registered_commands() {
   std::vector<Entry> r = registry();
-  std::stable_sort(r.begin(), r.end(), [](const Entry& a, const Entry& b) { return a.order < b.order; });
+  std::stable_sort(r.begin(), r.end(),
+                   [](const Entry& a, const Entry& b) { return a.order < b.order; });
   std::vector<RegisterFn> out;
   for (const Entry& e : r) out.push_back(e.fn);
   return out;
@@ -41,8 +44,9 @@ void add_set_option(CLI::App* cmd, std::vector<std::string>* sets) {
 
 int main(int argc, char** argv) {
   using namespace auvdive;
-  CLI::App app{"auvdive: depth and pitch control of an autonomous underwater vehicle near the "
-               "sea surface (ROSO, PC-NMOL, FOSO, NPC; paper model or MuJoCo physics)"};
+  CLI::App app{
+      "auvdive: depth and pitch control of an autonomous underwater vehicle near the "
+      "sea surface (ROSO, PC-NMOL, FOSO, NPC; paper model or MuJoCo physics)"};
   app.set_version_flag("--version", AUVDIVE_VERSION);
   app.require_subcommand(1);
   int exit_code = 0;

@@ -15,8 +15,8 @@ DiveModel paper_model() {
   DiveModel m;
   m.Ts = 0.1;
   m.A << 0.9600, 0.0526, 0, 0.0002,  //
-      0.0016, 0.9597, 0, -0.0127,     //
-      0.1, 0, 1, -0.1852,             //
+      0.0016, 0.9597, 0, -0.0127,    //
+      0.1, 0, 1, -0.1852,            //
       0, 0.1, 0, 1;
   const Matrix42 Bp = paper_B_printed();
   m.B.col(kBow) = Bp.col(kPaperColumnOfBow);
@@ -33,7 +33,11 @@ DiveModel paper_model() {
   return m;
 }
 
-Matrix4 continuous_A(const DiveModel& m) { return (m.A - Matrix4::Identity()) / m.Ts; }
-Matrix42 continuous_B(const DiveModel& m) { return m.B / m.Ts; }
+Matrix4 continuous_A(const DiveModel& m) {
+  return (m.A - Matrix4::Identity()) / m.Ts;
+}
+Matrix42 continuous_B(const DiveModel& m) {
+  return m.B / m.Ts;
+}
 
 }  // namespace auvdive

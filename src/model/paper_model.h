@@ -15,7 +15,7 @@ inline constexpr double kPaperSpeedText = 1.832;
 //
 //   input u[0] = bow elevator   = paper B column 2 (acts 0.8 m forward of CG), limit 30 deg
 //   input u[1] = stern elevator = paper B column 1 (acts 1.4 m aft of CG),     limit 25 deg
-inline constexpr int kPaperColumnOfBow = 1;    // zero-based column of the printed B
+inline constexpr int kPaperColumnOfBow = 1;  // zero-based column of the printed B
 inline constexpr int kPaperColumnOfStern = 0;
 
 // The printed matrices, B reordered to [bow, stern], Ts = 0.1 s.

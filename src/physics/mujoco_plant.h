@@ -40,11 +40,11 @@ void write_pose(const VehicleParams& p, const SnamePose& pose, mjData* d);
 
 struct MujocoPlantConfig {
   std::string model_path;
-  double speed = 1.832;                 // surge speed the thruster holds [m/s]
-  double timestep = 0.001;              // MuJoCo step [s]; <= 0 keeps the MJCF's
-  std::string integrator = "euler";     // euler | rk4 | implicit; "" keeps the MJCF's
-  double wave_update_period = 0.02;     // [s]; 0 = exact kinematics every evaluation
-  ActuatorLimits limits;                // servo deflection and slew limits
+  double speed = 1.832;              // surge speed the thruster holds [m/s]
+  double timestep = 0.001;           // MuJoCo step [s]; <= 0 keeps the MJCF's
+  std::string integrator = "euler";  // euler | rk4 | implicit; "" keeps the MJCF's
+  double wave_update_period = 0.02;  // [s]; 0 = exact kinematics every evaluation
+  ActuatorLimits limits;             // servo deflection and slew limits
   VehiclePerturbation perturb;
   std::shared_ptr<const ocean::WaveField> waves;  // null: calm water
   double wave_scale = 1.0;    // multiplies the waves' kinematics (and so their loads)

@@ -17,10 +17,10 @@ std::mutex& plplot_lock() {
 }
 
 // A palette that reads on white: index 0 is the background, 1 the axes.
-constexpr int kPalette[][3] = {
-    {255, 255, 255}, {40, 40, 40},    {31, 119, 180}, {214, 39, 40},  {44, 160, 44},
-    {255, 127, 14},  {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {23, 190, 207},
-    {188, 189, 34},  {127, 127, 127}, {160, 160, 160}, {225, 225, 225}};
+constexpr int kPalette[][3] = {{255, 255, 255}, {40, 40, 40},   {31, 119, 180},  {214, 39, 40},
+                               {44, 160, 44},   {255, 127, 14}, {148, 103, 189}, {140, 86, 75},
+                               {227, 119, 194}, {23, 190, 207}, {188, 189, 34},  {127, 127, 127},
+                               {160, 160, 160}, {225, 225, 225}};
 constexpr int kFirstLine = 2;
 constexpr int kLineColours = 10;
 constexpr int kGuideColour = 12;
@@ -224,11 +224,11 @@ bool write_png(const Figure& fig, const std::string& path, std::string* error) {
       std::vector<PLFLT> box_scales(n, 0.0), box_widths(n, 0.0);
       plschr(0.0, 0.7);
       pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-               PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE, 0.01, 0.02, 0.08, 0, 1,
-               1, 0, 0, n, opt.data(), 0.8, 0.7, 1.6,
-               0.0, text_colors.data(), texts.data(), box_colors.data(), box_patterns.data(),
-               box_scales.data(), box_widths.data(), colors.data(), styles.data(), widths.data(),
-               symcolors.data(), symscales.data(), symnumbers.data(), symbols.data());
+               PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_INSIDE, 0.01, 0.02, 0.08, 0, 1, 1,
+               0, 0, n, opt.data(), 0.8, 0.7, 1.6, 0.0, text_colors.data(), texts.data(),
+               box_colors.data(), box_patterns.data(), box_scales.data(), box_widths.data(),
+               colors.data(), styles.data(), widths.data(), symcolors.data(), symscales.data(),
+               symnumbers.data(), symbols.data());
     }
   }
   plend();

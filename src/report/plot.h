@@ -12,9 +12,9 @@ struct Series {
   std::string label;
   std::vector<double> x;
   std::vector<double> y;
-  int color = -1;        // index into the palette; -1 = next colour
+  int color = -1;  // index into the palette; -1 = next colour
   bool dashed = false;
-  bool points = false;   // draw markers instead of a line (scatter)
+  bool points = false;  // draw markers instead of a line (scatter)
 };
 
 struct Panel {
@@ -31,7 +31,7 @@ struct Figure {
   std::string xlabel = "time [s]";
   std::vector<Panel> panels;
   int width = 1200;
-  int height = 0;  // 0: 300 px per panel, at least 450
+  int height = 0;   // 0: 300 px per panel, at least 450
   int columns = 1;  // panels laid out in this many columns
 };
 

@@ -108,7 +108,8 @@ CompareResult compare_runs(const std::vector<std::string>& run_dirs, const std::
   Panel bow{"bow elevator", "angle [deg]"}, stern{"stern elevator", "angle [deg]"};
   for (size_t i = 0; i < runs.size(); ++i) {
     const auto& t = runs[i].log.at("t");
-    bow.series.push_back(Series{runs[i].label, t, scaled(runs[i].log.at("bow"), kRadToDeg), int(i)});
+    bow.series.push_back(
+        Series{runs[i].label, t, scaled(runs[i].log.at("bow"), kRadToDeg), int(i)});
     stern.series.push_back(
         Series{runs[i].label, t, scaled(runs[i].log.at("stern"), kRadToDeg), int(i)});
   }
@@ -119,7 +120,8 @@ CompareResult compare_runs(const std::vector<std::string>& run_dirs, const std::
 
   // the metrics table
   std::ostringstream md;
-  md << "| run | status | depth IAE [m s] | settling time [s] | overshoot [m] | max abs pitch [deg] "
+  md << "| run | status | depth IAE [m s] | settling time [s] | overshoot [m] | max abs pitch "
+        "[deg] "
         "| bow travel [deg] | stern travel [deg] | bow rate RMS [deg/s] | stern rate RMS [deg/s] "
         "| solve median [us] | solve p99 [us] |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";

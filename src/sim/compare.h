@@ -9,7 +9,7 @@
 namespace auvdive {
 
 struct CompareResult {
-  std::string table;  // the markdown table (also written to metrics.md)
+  std::string table;               // the markdown table (also written to metrics.md)
   std::vector<std::string> files;  // what was written
 };
 

@@ -39,8 +39,8 @@ std::unique_ptr<Plant> make_plant(const Scenario& s,
     PaperPlantConfig c;
     c.model = paper_model();
     c.limits = actuator_limits(s);
-    c.mapping = s.waves.load_mapping == "paper" ? WaveLoadMapping::kPaper
-                                                : WaveLoadMapping::kPhysical;
+    c.mapping =
+        s.waves.load_mapping == "paper" ? WaveLoadMapping::kPaper : WaveLoadMapping::kPhysical;
     c.load_scale = s.waves.load_scale;
     c.heave_mass = s.vehicle.heave_mass;
     c.pitch_inertia = s.vehicle.pitch_inertia;
@@ -65,8 +65,8 @@ std::unique_ptr<Observer> make_loop_observer(const Scenario& s, const std::strin
   c.gain = s.observer.gain;
   c.model = controller_model(s);
   c.lipschitz = s.observer.lipschitz;
-  c.initial_estimate = Vector4(s.observer.heave_vel, s.observer.pitch_rate, s.observer.depth,
-                               s.observer.pitch);
+  c.initial_estimate =
+      Vector4(s.observer.heave_vel, s.observer.pitch_rate, s.observer.depth, s.observer.pitch);
   return make_observer(c);
 }
 
@@ -117,8 +117,7 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     c.force_failure = s.controller.npc.force_failure;
     return std::make_unique<NpcController>(std::move(c));
   }
-  throw ScenarioError(s.source + ": controller.type: '" + s.controller.type +
-                      "' is not available");
+  throw ScenarioError(s.source + ": controller.type: '" + s.controller.type + "' is not available");
 }
 
 }  // namespace

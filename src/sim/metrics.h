@@ -38,7 +38,7 @@ struct Metrics {
   double max_abs_stern = 0;
   double max_abs_bow_rate = 0;
   double max_abs_stern_rate = 0;
-  double bow_travel = 0;    // sum |d bow| [rad]
+  double bow_travel = 0;  // sum |d bow| [rad]
   double stern_travel = 0;
   double bow_rate_rms = 0;  // [rad/s]
   double stern_rate_rms = 0;

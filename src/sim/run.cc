@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "src/physics/mujoco_plant.h"
 #include "src/report/plot.h"
 #include "src/sim/components.h"
-#include "src/physics/mujoco_plant.h"
 #include "src/sim/ocean_setup.h"
-#include "src/sim/trajectory.h"
 #include "src/sim/progress.h"
+#include "src/sim/trajectory.h"
 
 namespace auvdive {
 
@@ -74,13 +74,12 @@ nlohmann::json make_summary(const Scenario& s, const LoopResult& loop, const Met
   j["observer_rmse_pitch_rate"] = num(m.observer_rmse_pitch_rate);
   if (s.observer.compare) {
     const std::string other = s.observer.type == "foso" ? "roso" : "foso";
-    j["observers"] = {
-        {s.observer.type,
-         {{"rmse_heave_vel", num(m.observer_rmse_heave_vel)},
-          {"rmse_pitch_rate", num(m.observer_rmse_pitch_rate)}}},
-        {other,
-         {{"rmse_heave_vel", num(m.compare_rmse_heave_vel)},
-          {"rmse_pitch_rate", num(m.compare_rmse_pitch_rate)}}}};
+    j["observers"] = {{s.observer.type,
+                       {{"rmse_heave_vel", num(m.observer_rmse_heave_vel)},
+                        {"rmse_pitch_rate", num(m.observer_rmse_pitch_rate)}}},
+                      {other,
+                       {{"rmse_heave_vel", num(m.compare_rmse_heave_vel)},
+                        {"rmse_pitch_rate", num(m.compare_rmse_pitch_rate)}}}};
   }
   j["solve_time_us_median"] = num(m.solve_time_us_median);
   j["solve_time_us_p99"] = num(m.solve_time_us_p99);
@@ -113,23 +112,25 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
   using report::Series;
   if (rows.empty()) return true;
   const auto t = column(rows, [](const LogRow& r) { return r.t; });
-  const std::string title = s.name + " (" + s.controller.type + ", " + s.observer.type + ", " +
-                            s.plant.type + " plant)";
+  const std::string title =
+      s.name + " (" + s.controller.type + ", " + s.observer.type + ", " + s.plant.type + " plant)";
   const double lim_deg = s.constraints.pitch_limit * kRadToDeg;
 
   // depth and pitch against their references
   Figure f1;
   f1.title = title;
   f1.panels.push_back(Panel{
-      "depth (down +)", "depth [m]",
+      "depth (down +)",
+      "depth [m]",
       {Series{"depth", t, column(rows, [](const LogRow& r) { return r.x[kDepth]; })},
        Series{"reference", t, column(rows, [](const LogRow& r) { return r.ref[0]; }), -1, true}},
       {s.constraints.depth_min, s.constraints.depth_max}});
   f1.panels.push_back(Panel{
-      "pitch (nose-up +)", "pitch [deg]",
+      "pitch (nose-up +)",
+      "pitch [deg]",
       {Series{"pitch", t, column(rows, [](const LogRow& r) { return r.x[kPitch] * kRadToDeg; })},
-       Series{"reference", t,
-              column(rows, [](const LogRow& r) { return r.ref[1] * kRadToDeg; }), -1, true}},
+       Series{"reference", t, column(rows, [](const LogRow& r) { return r.ref[1] * kRadToDeg; }),
+              -1, true}},
       {-lim_deg, lim_deg}});
   if (!report::write_png(f1, dir + "/figures/depth_pitch.png", error)) return false;
 
@@ -145,18 +146,19 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
   Figure f2;
   f2.title = title;
   f2.panels.push_back(Panel{
-      "bow elevator", "angle [deg]",
+      "bow elevator",
+      "angle [deg]",
       {Series{"bow", t, column(rows, [](const LogRow& r) { return r.fins[kBow] * kRadToDeg; }), 0},
-       Series{"command", t,
-              column(rows, [](const LogRow& r) { return r.u_cmd[kBow] * kRadToDeg; }), 1, true}},
+       Series{"command", t, column(rows, [](const LogRow& r) { return r.u_cmd[kBow] * kRadToDeg; }),
+              1, true}},
       {-bl, bl}});
   f2.panels.push_back(Panel{
-      "stern elevator", "angle [deg]",
-      {Series{"stern", t,
-              column(rows, [](const LogRow& r) { return r.fins[kStern] * kRadToDeg; }), 0},
+      "stern elevator",
+      "angle [deg]",
+      {Series{"stern", t, column(rows, [](const LogRow& r) { return r.fins[kStern] * kRadToDeg; }),
+              0},
        Series{"command", t,
-              column(rows, [](const LogRow& r) { return r.u_cmd[kStern] * kRadToDeg; }), 1,
-              true}},
+              column(rows, [](const LogRow& r) { return r.u_cmd[kStern] * kRadToDeg; }), 1, true}},
       {-sl, sl}});
   f2.panels.push_back(Panel{"elevator rates",
                             "rate [deg/s]",
@@ -181,8 +183,7 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
       p.series.push_back(Series{"true", t, truth, 0});
       p.series.push_back(Series{s.observer.type, t, est, 1, true});
       if (s.observer.compare) {
-        p.series.push_back(
-            Series{s.observer.type == "foso" ? "roso" : "foso", t, cmp, 2, true});
+        p.series.push_back(Series{s.observer.type == "foso" ? "roso" : "foso", t, cmp, 2, true});
       }
       f3.panels.push_back(p);
     };
@@ -214,10 +215,12 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
     Figure f4;
     f4.title = title + ": wave loads on the hull";
     f4.panels.push_back(
-        Panel{"heave force (down +)", "Z [N]",
+        Panel{"heave force (down +)",
+              "Z [N]",
               {Series{"Z_wave", t, column(rows, [](const LogRow& r) { return r.wave[0]; })}}});
     f4.panels.push_back(
-        Panel{"pitch moment (nose-up +)", "M [N m]",
+        Panel{"pitch moment (nose-up +)",
+              "M [N m]",
               {Series{"M_wave", t, column(rows, [](const LogRow& r) { return r.wave[1]; })}}});
     if (!report::write_png(f4, dir + "/figures/wave_loads.png", error)) return false;
   }
@@ -247,16 +250,16 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   std::unique_ptr<TrajectoryWriter> trajectory;
   if (auto* mj = dynamic_cast<physics::MujocoPlant*>(parts.plant.get());
       mj && !opt.out_dir.empty()) {
-    trajectory = std::make_unique<TrajectoryWriter>(opt.out_dir + "/trajectory.csv",
-                                                    s.render.fps, mj->model()->nq);
+    trajectory = std::make_unique<TrajectoryWriter>(opt.out_dir + "/trajectory.csv", s.render.fps,
+                                                    mj->model()->nq);
     const ReferenceFn reference = make_reference(s);
     mj->set_step_callback([mj, &trajectory, reference](const mjModel*, const mjData* d) {
       if (!trajectory->due(d->time)) return;
       const physics::SnamePose pose = mj->pose();
       const Vector2 fins = mj->fins();
       const Vector2 ref = reference(d->time);
-      trajectory->write(d->time, d->qpos, pose.depth, pose.pitch, fins[kBow], fins[kStern],
-                        ref[0], ref[1]);
+      trajectory->write(d->time, d->qpos, pose.depth, pose.pitch, fins[kBow], fins[kStern], ref[0],
+                        ref[1]);
     });
   }
 

@@ -11,9 +11,8 @@
 
 #include <functional>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "src/sim/closed_loop.h"
 #include "src/sim/metrics.h"
@@ -21,8 +20,8 @@
 namespace auvdive {
 
 struct RunOptions {
-  std::string out_dir;         // "" = write nothing (sweeps keep only the summary)
-  bool quiet = false;          // no progress bar
+  std::string out_dir;  // "" = write nothing (sweeps keep only the summary)
+  bool quiet = false;   // no progress bar
   bool figures = true;
   std::string progress_label = "run";
 };

@@ -1,5 +1,4 @@
 #include "src/sim/scenario.h"
-#include "src/sim/yaml_input.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,6 +12,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+
+#include "src/sim/yaml_input.h"
 
 namespace auvdive {
 namespace {
@@ -55,8 +56,15 @@ Field integer(std::string path, std::function<void*(Scenario&)> ref, double lo, 
 }
 Field choice(std::string path, std::function<void*(Scenario&)> ref,
              std::vector<std::string> choices) {
-  return Field{std::move(path), Kind::kString, std::move(ref), -kInf, kInf, false,
-               std::move(choices), 1.0, ""};
+  return Field{std::move(path),
+               Kind::kString,
+               std::move(ref),
+               -kInf,
+               kInf,
+               false,
+               std::move(choices),
+               1.0,
+               ""};
 }
 Field text(std::string path, std::function<void*(Scenario&)> ref) {
   return Field{std::move(path), Kind::kString, std::move(ref), -kInf, kInf, false, {}, 1.0, ""};
@@ -92,12 +100,11 @@ const std::vector<Field>& schema() {
       integer("controller.control_horizon", AUVDIVE_REF(controller.control_horizon), 1, 50),
       real("controller.output_weight", AUVDIVE_REF(controller.output_weight), 0.0, 1e9, "", true),
       real("controller.input_weight", AUVDIVE_REF(controller.input_weight), 0.0, 1e9, "", true),
-      choice("controller.qp_solver", AUVDIVE_REF(controller.qp_solver),
-             {"active-set", "hildreth"}),
+      choice("controller.qp_solver", AUVDIVE_REF(controller.qp_solver), {"active-set", "hildreth"}),
       choice("controller.linearization", AUVDIVE_REF(controller.linearization),
              {"paper", "taylor", "quasi-lpv"}),
-      integer("controller.hildreth_max_iterations",
-              AUVDIVE_REF(controller.hildreth_max_iterations), 1, 1000000),
+      integer("controller.hildreth_max_iterations", AUVDIVE_REF(controller.hildreth_max_iterations),
+              1, 1000000),
       real("controller.hildreth_tolerance", AUVDIVE_REF(controller.hildreth_tolerance), 0.0, 1.0,
            "", true),
       real("controller.soft_penalty", AUVDIVE_REF(controller.soft_penalty), 0.0, 1e12, "", true),
@@ -126,17 +133,22 @@ const std::vector<Field>& schema() {
       real("observer.initial.pitch_deg", AUVDIVE_REF(observer.pitch), -90, 90, "deg"),
       flag("observer.compare", AUVDIVE_REF(observer.compare)),
 
-      Field{"reference.depth", Kind::kDepthRef, AUVDIVE_REF(reference.depth), -100, 1000,
-            false, {}, 1.0, "m"},
+      Field{"reference.depth",
+            Kind::kDepthRef,
+            AUVDIVE_REF(reference.depth),
+            -100,
+            1000,
+            false,
+            {},
+            1.0,
+            "m"},
       real("reference.pitch_deg", AUVDIVE_REF(reference.pitch), -90, 90, "deg"),
 
       real("constraints.bow_limit_deg", AUVDIVE_REF(constraints.bow_limit), 0, 90, "deg", true),
-      real("constraints.stern_limit_deg", AUVDIVE_REF(constraints.stern_limit), 0, 90, "deg",
-           true),
+      real("constraints.stern_limit_deg", AUVDIVE_REF(constraints.stern_limit), 0, 90, "deg", true),
       real("constraints.fin_rate_limit_deg_s", AUVDIVE_REF(constraints.fin_rate_limit), 0, 1000,
            "deg/s", true),
-      real("constraints.pitch_limit_deg", AUVDIVE_REF(constraints.pitch_limit), 0, 90, "deg",
-           true),
+      real("constraints.pitch_limit_deg", AUVDIVE_REF(constraints.pitch_limit), 0, 90, "deg", true),
       real("constraints.depth_min", AUVDIVE_REF(constraints.depth_min), -100, 1000, "m"),
       real("constraints.depth_max", AUVDIVE_REF(constraints.depth_max), -100, 1000, "m"),
 
@@ -338,8 +350,8 @@ void walk(const YAML::Node& map, const std::string& prefix, Scenario& s,
     if (const Field* f = find_field(path)) {
       read_field(*f, it->second, s, source);
     } else if (is_prefix(path)) {
-      if (!it->second.IsMap()) fail_expected(source, path, "a mapping of " + keys_under(path + "."),
-                                    it->second);
+      if (!it->second.IsMap())
+        fail_expected(source, path, "a mapping of " + keys_under(path + "."), it->second);
       walk(it->second, path, s, source);
     } else {
       std::ostringstream os;
@@ -368,7 +380,8 @@ void validate(const Scenario& s, const std::string& src) {
   if (s.plant.type == "paper") {
     check(std::abs(s.controller.period - 0.1) < 1e-12, src,
           "controller.period: the paper plant is the Euler model at Ts = 0.1 s; expected 0.1, "
-          "got " + fmt(s.controller.period));
+          "got " +
+              fmt(s.controller.period));
   } else {
     const double n = s.controller.period / s.plant.timestep;
     check(std::abs(n - std::round(n)) < 1e-6 && std::round(n) >= 1, src,
@@ -378,10 +391,10 @@ void validate(const Scenario& s, const std::string& src) {
   if (s.controller.type != "pid") {
     check(std::abs(s.controller.period - 0.1) < 1e-12, src,
           "controller.period: the predictive controllers use the paper's model at Ts = 0.1 s; "
-          "expected 0.1, got " + fmt(s.controller.period));
+          "expected 0.1, got " +
+              fmt(s.controller.period));
   }
 }
-
 
 void apply_override(YAML::Node& root, const Override& o, const std::string& source) {
   // The path must name a key of the schema, so a typo is caught here with
@@ -390,8 +403,8 @@ void apply_override(YAML::Node& root, const Override& o, const std::string& sour
   if (!f) {
     const auto dot = o.path.rfind('.');
     const std::string prefix = dot == std::string::npos ? "" : o.path.substr(0, dot + 1);
-    throw ScenarioError("--set " + o.path + ": unknown key; expected one of: " +
-                        keys_under(prefix));
+    throw ScenarioError("--set " + o.path +
+                        ": unknown key; expected one of: " + keys_under(prefix));
   }
   const YAML::Node value = parse_override_value(o);
   std::vector<std::string> parts;

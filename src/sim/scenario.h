@@ -23,7 +23,7 @@ class ScenarioError : public std::runtime_error {
 };
 
 struct ScenarioPlant {
-  std::string type = "paper";  // paper | mujoco
+  std::string type = "paper";                    // paper | mujoco
   std::string model = "models/dolphin_mk2.xml";  // MJCF, relative to the scenario's directory
   double timestep = 0.001;                       // MuJoCo step [s]
   std::string integrator = "euler";              // euler | rk4 | implicit
@@ -31,36 +31,36 @@ struct ScenarioPlant {
 };
 
 struct ScenarioVehicle {
-  double speed = 1.832;   // surge speed [m/s]
-  double length = 5.94;   // hull length for the wave loads [m]
-  double diameter = 0.99; // hull diameter [m]
-  double heave_mass = 5400.0;    // effective heave mass for the paper plant's wave load [kg]
-  double pitch_inertia = 8900.0; // effective pitch inertia for the paper plant [kg m^2]
+  double speed = 1.832;           // surge speed [m/s]
+  double length = 5.94;           // hull length for the wave loads [m]
+  double diameter = 0.99;         // hull diameter [m]
+  double heave_mass = 5400.0;     // effective heave mass for the paper plant's wave load [kg]
+  double pitch_inertia = 8900.0;  // effective pitch inertia for the paper plant [kg m^2]
 };
 
 struct ScenarioPid {
-  double depth_kp = 0.2;    // heave acceleration per metre of depth error [1/s^2]
-  double depth_ki = 0.002;  // [1/s^3]
-  double depth_kd = 0.4;    // per m/s of depth rate [1/s]
-  double pitch_kp = 0.5;    // pitch acceleration per rad of pitch error [1/s^2]
-  double pitch_kd = 1.2;    // per rad/s of pitch rate [1/s]
+  double depth_kp = 0.2;        // heave acceleration per metre of depth error [1/s^2]
+  double depth_ki = 0.002;      // [1/s^3]
+  double depth_kd = 0.4;        // per m/s of depth rate [1/s]
+  double pitch_kp = 0.5;        // pitch acceleration per rad of pitch error [1/s^2]
+  double pitch_kd = 1.2;        // per rad/s of pitch rate [1/s]
   double integral_limit = 2.0;  // |integral of depth error| cap [m s]
 };
 
 struct ScenarioNpc {
   int max_iterations = 50;
-  double max_time = 0.05;       // per sample [s]
-  double tolerance = 1e-6;      // relative tolerance on the cost
-  bool force_failure = false;   // testing: make every solve fail
+  double max_time = 0.05;      // per sample [s]
+  double tolerance = 1e-6;     // relative tolerance on the cost
+  bool force_failure = false;  // testing: make every solve fail
 };
 
 struct ScenarioController {
-  std::string type = "pid";  // pid | pc-nmol | npc
-  double period = 0.1;       // control period Ts [s]
-  int horizon = 30;          // Np
-  int control_horizon = 2;   // Nu
-  double output_weight = 1.0;  // Q = q I
-  double input_weight = 10.0;  // R = r I (on moves)
+  std::string type = "pid";              // pid | pc-nmol | npc
+  double period = 0.1;                   // control period Ts [s]
+  int horizon = 30;                      // Np
+  int control_horizon = 2;               // Nu
+  double output_weight = 1.0;            // Q = q I
+  double input_weight = 10.0;            // R = r I (on moves)
   std::string qp_solver = "active-set";  // active-set | hildreth
   std::string linearization = "paper";   // paper | taylor | quasi-lpv
   int hildreth_max_iterations = 200;
@@ -83,7 +83,7 @@ struct ScenarioObserver {
   double pitch_rate = 0.0;
   double depth = 0.0;
   double pitch = 0.0;
-  bool compare = false;    // also run the other observer on the same data (Fig. 2)
+  bool compare = false;  // also run the other observer on the same data (Fig. 2)
 };
 
 struct ScenarioReference {
@@ -117,7 +117,7 @@ struct ScenarioSensors {
 struct ScenarioWaves {
   std::string spectrum = "none";  // none | pierson-moskowitz | jonswap
   double significant_height = 0.88;
-  double peak_period = 7.5;       // the period named by period_convention [s]
+  double peak_period = 7.5;                // the period named by period_convention [s]
   std::string period_convention = "peak";  // peak | mean | zero-crossing
   double jonswap_gamma = 3.3;
   double encounter_angle = 45.0 * M_PI / 180.0;  // 0 = following sea

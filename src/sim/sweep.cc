@@ -1,6 +1,5 @@
 // The sweep file, the seeds, the draws of each run and the per-run record.
 #include "src/sim/sweep.h"
-#include "src/sim/yaml_input.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,6 +14,8 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+
+#include "src/sim/yaml_input.h"
 
 namespace auvdive {
 namespace {
@@ -382,9 +383,14 @@ std::string shell_quote(const std::string& s) {
 
 // Summary keys that are not part of a run's reproducible record.
 bool excluded_metric(const std::string& key) {
-  static const std::set<std::string> keys = {
-      "status", "controller", "seed", "scenario", "wall_time_s", "realtime_factor",
-      "solve_time_us_median", "solve_time_us_p99"};
+  static const std::set<std::string> keys = {"status",
+                                             "controller",
+                                             "seed",
+                                             "scenario",
+                                             "wall_time_s",
+                                             "realtime_factor",
+                                             "solve_time_us_median",
+                                             "solve_time_us_p99"};
   return keys.count(key) > 0;
 }
 
@@ -434,7 +440,9 @@ long Sweep::grid_points() const {
   return g;
 }
 
-std::string Sweep::canonical_yaml() const { return emit_sweep(*this, true); }
+std::string Sweep::canonical_yaml() const {
+  return emit_sweep(*this, true);
+}
 
 std::string Sweep::fingerprint() const {
   char buf[32];
@@ -465,8 +473,8 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
   const std::string known = "name, description, base, runs, seed, parameters, pass";
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string k = it->first.as<std::string>();
-    static const std::set<std::string> keys = {"name",       "description", "base", "runs",
-                                               "seed",       "parameters",  "pass"};
+    static const std::set<std::string> keys = {"name", "description", "base", "runs",
+                                               "seed", "parameters",  "pass"};
     if (!keys.count(k)) fail_unknown(source, k, it->first, known);
     if ((k == "name" || k == "description") && !it->second.IsScalar()) {
       fail_expected(source, k, "a string", it->second);

@@ -38,10 +38,9 @@
 
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "src/sim/run.h"
 #include "src/sim/scenario.h"
@@ -91,13 +90,13 @@ const std::vector<PassCriterionInfo>& pass_criteria_table();
 
 struct Sweep {
   std::string name;
-  std::string source;       // the sweep file ("" if built in code)
-  std::string base_source;  // the file the base scenario's relative paths resolve against
-  std::string base_yaml;    // the resolved base scenario (scenario_to_yaml, --set base.* applied)
-  bool base_inline = false; // the base is a mapping in the sweep file, not a path
+  std::string source;        // the sweep file ("" if built in code)
+  std::string base_source;   // the file the base scenario's relative paths resolve against
+  std::string base_yaml;     // the resolved base scenario (scenario_to_yaml, --set base.* applied)
+  bool base_inline = false;  // the base is a mapping in the sweep file, not a path
   std::vector<Override> base_overrides;  // --set base.KEY=V, as scenario overrides
   std::vector<std::string> sets;         // every --set it was parsed with, as given
-  long runs = 1;            // draws per grid point
+  long runs = 1;                         // draws per grid point
   std::uint64_t seed = 1;
   std::vector<SweepParameter> parameters;  // in file order
   SweepPass pass;
@@ -231,11 +230,11 @@ struct SweepOptions {
 };
 
 struct SweepOutcome {
-  long shard_runs = 0;  // runs in this shard
-  long resumed = 0;     // found in runs.jsonl
-  long executed = 0;    // run now
-  long errors = 0;      // runs that threw (recorded with an "error: ..." status)
-  SweepRecords records; // everything in the directory after the sweep
+  long shard_runs = 0;   // runs in this shard
+  long resumed = 0;      // found in runs.jsonl
+  long executed = 0;     // run now
+  long errors = 0;       // runs that threw (recorded with an "error: ..." status)
+  SweepRecords records;  // everything in the directory after the sweep
   nlohmann::ordered_json summary;
   double wall_time_s = 0;
   std::string figure_error;

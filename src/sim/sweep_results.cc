@@ -21,13 +21,28 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 
 // The metric columns of summary.csv, in order.
 const std::vector<std::string>& csv_metrics() {
-  static const std::vector<std::string> cols = {
-      "depth_iae",          "depth_rmse",         "depth_rmse_settled",   "pitch_rmse",
-      "settling_time",      "depth_overshoot",    "max_abs_pitch",        "max_abs_bow",
-      "max_abs_stern",      "max_abs_bow_rate",   "max_abs_stern_rate",   "bow_travel",
-      "stern_travel",       "bow_rate_rms",       "stern_rate_rms",       "constraint_violations",
-      "non_optimal_solves", "observer_rmse_heave_vel", "observer_rmse_pitch_rate",
-      "wave_heave_force_std", "wave_pitch_moment_std", "simulated_time"};
+  static const std::vector<std::string> cols = {"depth_iae",
+                                                "depth_rmse",
+                                                "depth_rmse_settled",
+                                                "pitch_rmse",
+                                                "settling_time",
+                                                "depth_overshoot",
+                                                "max_abs_pitch",
+                                                "max_abs_bow",
+                                                "max_abs_stern",
+                                                "max_abs_bow_rate",
+                                                "max_abs_stern_rate",
+                                                "bow_travel",
+                                                "stern_travel",
+                                                "bow_rate_rms",
+                                                "stern_rate_rms",
+                                                "constraint_violations",
+                                                "non_optimal_solves",
+                                                "observer_rmse_heave_vel",
+                                                "observer_rmse_pitch_rate",
+                                                "wave_heave_force_std",
+                                                "wave_pitch_moment_std",
+                                                "simulated_time"};
   return cols;
 }
 
@@ -192,8 +207,8 @@ bool write_figures(const Sweep& sw, const std::vector<const ordered_json*>& recs
   if (recs.empty()) return true;
   const std::vector<std::string> groups = controllers_of(recs);
   auto group_of = [&](const ordered_json* r) {
-    return static_cast<size_t>(std::find(groups.begin(), groups.end(),
-                                         r->value("controller", "")) - groups.begin());
+    return static_cast<size_t>(std::find(groups.begin(), groups.end(), r->value("controller", "")) -
+                               groups.begin());
   };
 
   // pass rate per controller, as bars
@@ -238,8 +253,7 @@ bool write_figures(const Sweep& sw, const std::vector<const ordered_json*>& recs
     Panel p{q.title, "runs", shared_histograms(groups, values), {}};
     if (!p.series.empty()) dist.panels.push_back(std::move(p));
   }
-  if (!dist.panels.empty() &&
-      !report::write_png(dist, dir + "/figures/distributions.png", error)) {
+  if (!dist.panels.empty() && !report::write_png(dist, dir + "/figures/distributions.png", error)) {
     return false;
   }
 

@@ -170,7 +170,8 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
                                                     pass_text(finished, passed));
     }
   };
-  const int threads = static_cast<int>(std::min<size_t>(opt.jobs, std::max<size_t>(1, runs.size())));
+  const int threads =
+      static_cast<int>(std::min<size_t>(opt.jobs, std::max<size_t>(1, runs.size())));
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
@@ -224,8 +225,10 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
     return fs::exists(a) && fs::exists(b) && fs::equivalent(a, b, ec);
   };
   if (fs::exists(fs::path(out_dir) / "runs.jsonl") &&
-      std::none_of(dirs.begin(), dirs.end(), [&](const std::string& d) { return same(d, out_dir); })) {
-    throw ScenarioError(out_dir + " already holds runs.jsonl; name it among the inputs to merge "
+      std::none_of(dirs.begin(), dirs.end(),
+                   [&](const std::string& d) { return same(d, out_dir); })) {
+    throw ScenarioError(out_dir +
+                        " already holds runs.jsonl; name it among the inputs to merge "
                         "into it, or choose another --out");
   }
 

@@ -42,8 +42,8 @@ inline std::string read_file(const std::filesystem::path& p) {
 
 // A fresh temporary directory for one test.
 inline std::filesystem::path temp_dir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("auvdive-test-" + name + "-" +
-                                                     std::to_string(::getpid()));
+  auto d = std::filesystem::temp_directory_path() /
+           ("auvdive-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;

@@ -14,11 +14,17 @@ TEST(CompareCommand, OverlaysRunsAndTabulatesTheirMetrics) {
   const auto dir = temp_dir("compare");
   const auto a = dir / "pid", b = dir / "pcnmol", out = dir / "cmp";
   ASSERT_EQ(run_auvdive("run scenarios/paper_depth_keeping.yaml --quiet --set duration=20 "
-                        "--set controller.type=pid --out '" + a.string() + "'").status, 0);
+                        "--set controller.type=pid --out '" +
+                        a.string() + "'")
+                .status,
+            0);
   ASSERT_EQ(run_auvdive("run scenarios/paper_depth_keeping.yaml --quiet --set duration=20 "
-                        "--out '" + b.string() + "'").status, 0);
-  const auto r = run_auvdive("compare '" + a.string() + "' '" + b.string() + "' --out '" +
-                             out.string() + "'");
+                        "--out '" +
+                        b.string() + "'")
+                .status,
+            0);
+  const auto r =
+      run_auvdive("compare '" + a.string() + "' '" + b.string() + "' --out '" + out.string() + "'");
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* f : {"fig4_depth_pitch.png", "fig5_elevators.png", "metrics.md"}) {
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;

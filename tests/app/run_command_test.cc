@@ -1,6 +1,7 @@
 // End-to-end tests of `auvdive run`: the run directory, exit statuses,
 // reproducibility.
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/app/cli_test.h"
@@ -14,8 +15,9 @@ using testing::temp_dir;
 
 TEST(RunCommand, WritesEveryFileOfTheRunDirectory) {
   const auto dir = temp_dir("run");
-  const auto r = run_auvdive("run scenarios/paper_depth_keeping.yaml --quiet --out '" +
-                             dir.string() + "' --set controller.type=pid --set observer.type=truth");
+  const auto r =
+      run_auvdive("run scenarios/paper_depth_keeping.yaml --quiet --out '" + dir.string() +
+                  "' --set controller.type=pid --set observer.type=truth");
   ASSERT_EQ(r.status, 0) << r.output;
 
   // scenario.yaml: the resolved scenario, loadable again
@@ -28,9 +30,9 @@ TEST(RunCommand, WritesEveryFileOfTheRunDirectory) {
   std::string header, line;
   std::getline(log, header);
   for (const char* col :
-       {"t", "depth", "pitch", "heave_vel", "pitch_rate", "depth_est", "pitch_est",
-        "heave_vel_est", "pitch_rate_est", "bow_cmd", "stern_cmd", "bow", "stern", "depth_ref",
-        "pitch_ref", "wave_heave_force", "wave_pitch_moment", "qp_iterations", "qp_status"}) {
+       {"t", "depth", "pitch", "heave_vel", "pitch_rate", "depth_est", "pitch_est", "heave_vel_est",
+        "pitch_rate_est", "bow_cmd", "stern_cmd", "bow", "stern", "depth_ref", "pitch_ref",
+        "wave_heave_force", "wave_pitch_moment", "qp_iterations", "qp_status"}) {
     EXPECT_NE(("," + header + ",").find(std::string(",") + col + ","), std::string::npos) << col;
   }
   int rows = 0;
@@ -70,9 +72,11 @@ TEST(RunCommand, TwoRunsWriteIdenticalLogs) {
   const auto a = temp_dir("repro-a"), b = temp_dir("repro-b");
   const std::string args = " --quiet --set sensors.depth_noise_std=0.02 --set duration=30 ";
   ASSERT_EQ(run_auvdive("run scenarios/paper_depth_keeping.yaml --out '" + a.string() + "'" + args)
-                .status, 0);
+                .status,
+            0);
   ASSERT_EQ(run_auvdive("run scenarios/paper_depth_keeping.yaml --out '" + b.string() + "'" + args)
-                .status, 0);
+                .status,
+            0);
   const std::string la = read_file(a / "log.csv");
   EXPECT_GT(la.size(), 1000u);
   EXPECT_EQ(la, read_file(b / "log.csv"));
@@ -115,8 +119,10 @@ namespace {
 // The paper's Fig. 2 set-up: ROSO and FOSO on the same data in one run.
 TEST(RunCommand, ObserverComparisonRun) {
   const auto dir = testing::temp_dir("observers");
-  const auto r = testing::run_auvdive("run scenarios/paper_observers.yaml --quiet --set duration=30 "
-                                      "--out '" + dir.string() + "'");
+  const auto r = testing::run_auvdive(
+      "run scenarios/paper_observers.yaml --quiet --set duration=30 "
+      "--out '" +
+      dir.string() + "'");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(testing::read_file(dir / "summary.json"));
   for (const char* obs : {"roso", "foso"}) {

@@ -40,8 +40,9 @@ TEST(PaperModel, ContinuousEigenvaluesMatchTheDigest) {
   const Matrix4 Ac = continuous_A(paper_model());
   Eigen::EigenSolver<Matrix4> es(Ac);
   std::vector<std::complex<double>> ev(es.eigenvalues().data(), es.eigenvalues().data() + 4);
-  std::sort(ev.begin(), ev.end(), [](auto a, auto b) { return a.real() > b.real() ||
-            (a.real() == b.real() && a.imag() > b.imag()); });
+  std::sort(ev.begin(), ev.end(), [](auto a, auto b) {
+    return a.real() > b.real() || (a.real() == b.real() && a.imag() > b.imag());
+  });
   EXPECT_NEAR(ev[0].real(), 0.0, 1e-9);
   EXPECT_NEAR(ev[1].real(), -0.189, 2e-3);
   EXPECT_NEAR(std::abs(ev[1].imag()), 0.289, 2e-3);

@@ -12,7 +12,6 @@
 #include "tests/mpc/allocation_counter.h"
 #include "tests/mpc/qp_fixtures.h"
 
-
 namespace auvdive {
 namespace {
 

@@ -22,8 +22,13 @@ namespace auvdive::testing {
 // holds (x = 1, lambda = 1) while rho >= 1 and gives way (x = 2 - rho,
 // lambda = rho) below.
 inline OwnedQp one_soft_row_qp(double rho) {
-  OwnedQp q{Eigen::MatrixXd::Ones(1, 1), Eigen::VectorXd::Constant(1, -2.0),
-            Eigen::MatrixXd::Ones(1, 1), Eigen::VectorXd::Ones(1), 0, 1, rho};
+  OwnedQp q{Eigen::MatrixXd::Ones(1, 1),
+            Eigen::VectorXd::Constant(1, -2.0),
+            Eigen::MatrixXd::Ones(1, 1),
+            Eigen::VectorXd::Ones(1),
+            0,
+            1,
+            rho};
   return q;
 }
 

@@ -36,9 +36,9 @@ TEST(Metrics, StepResponseAgainstClosedForm) {
 TEST(Metrics, ViolationsAndRates) {
   Scenario s;
   auto rows = step_rows(5.0, 10.0);
-  rows[20].x[kPitch] = 6.0 * M_PI / 180;              // pitch over 5 deg
-  rows[30].fins[kBow] = 1.0 * M_PI / 180;             // 1 deg in one sample: 10 deg/s
-  rows[50].x[kDepth] = 5.2;                           // below depth_max
+  rows[20].x[kPitch] = 6.0 * M_PI / 180;   // pitch over 5 deg
+  rows[30].fins[kBow] = 1.0 * M_PI / 180;  // 1 deg in one sample: 10 deg/s
+  rows[50].x[kDepth] = 5.2;                // below depth_max
   const Metrics m = compute_metrics(s, rows);
   EXPECT_EQ(m.violations_pitch, 1);
   EXPECT_EQ(m.violations_rate, 2);  // up and back down

@@ -20,7 +20,9 @@ namespace fs = std::filesystem;
 const std::string kScenario =
     std::string(AUVDIVE_SOURCE_DIR) + "/scenarios/dolphin_sea_state_3.yaml";
 
-Scenario main_job(const std::vector<Override>& sets) { return load_scenario(kScenario, sets); }
+Scenario main_job(const std::vector<Override>& sets) {
+  return load_scenario(kScenario, sets);
+}
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -81,7 +83,9 @@ TEST(MujocoClosedLoop, SeaState3CompletesWithTheElevatorsInsideTheirLimits) {
 // the same log.csv bytes as the same two runs one after the other.
 TEST(MujocoClosedLoop, TwoThreadsWriteTheSameBytesAsOneAfterTheOther) {
   const Scenario a = main_job({{"duration", "20"}});
-  const Scenario b = main_job({{"duration", "20"}, {"seed", "7"}, {"waves.seed", "8"},
+  const Scenario b = main_job({{"duration", "20"},
+                               {"seed", "7"},
+                               {"waves.seed", "8"},
                                {"waves.encounter_angle_deg", "180"}});
   const fs::path root = fs::temp_directory_path() / "auvdive_mujoco_threads_test";
   fs::remove_all(root);

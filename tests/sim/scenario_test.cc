@@ -19,8 +19,8 @@ std::string error_of(const std::string& yaml, const std::vector<Override>& o = {
 }
 
 TEST(Scenario, DefaultsAndDegrees) {
-  const Scenario s = parse_scenario("constraints: {bow_limit_deg: 20, fin_rate_limit_deg_s: 4}",
-                                    "test.yaml");
+  const Scenario s =
+      parse_scenario("constraints: {bow_limit_deg: 20, fin_rate_limit_deg_s: 4}", "test.yaml");
   EXPECT_NEAR(s.constraints.bow_limit, 20 * kDeg, 1e-15);
   EXPECT_NEAR(s.constraints.fin_rate_limit, 4 * kDeg, 1e-15);
   EXPECT_NEAR(s.constraints.stern_limit, 25 * kDeg, 1e-15);  // default

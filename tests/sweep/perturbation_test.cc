@@ -17,7 +17,8 @@ const std::string kSweep = std::string(R"(
 name: mass_step
 base:
   duration: 1.0
-  plant: {type: mujoco, model: )") + AUVDIVE_SOURCE_DIR + R"(/models/dolphin_mk2.xml}
+  plant: {type: mujoco, model: )") +
+                           AUVDIVE_SOURCE_DIR + R"(/models/dolphin_mk2.xml}
   controller: {type: pid}
   observer: {type: truth}
   reference: {depth: 3.5}

@@ -2,10 +2,10 @@
 // plant: the files, shards, resuming, thread counts, merging, reproducing
 // one run, and the exit status of bad input.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "tests/app/cli_test.h"
 
@@ -19,7 +19,9 @@ using testing::temp_dir;
 
 const std::string kSweep = "tests/sweep/paper_sweep.yaml";  // 2 controllers x 3 draws
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string quoted(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
 // runs.jsonl as index -> line, whatever the order of the lines.
 std::map<long, std::string> lines_by_index(const fs::path& file) {
@@ -57,9 +59,9 @@ fs::path* SweepCommand::whole_ = nullptr;
 
 TEST_F(SweepCommand, WritesEveryFileWithTheRightCounts) {
   const fs::path& d = *whole_;
-  for (const char* f : {"sweep.yaml", "runs.jsonl", "summary.csv", "summary.json",
-                        "figures/pass_rate.png", "figures/distributions.png",
-                        "figures/sensitivity.png"}) {
+  for (const char* f :
+       {"sweep.yaml", "runs.jsonl", "summary.csv", "summary.json", "figures/pass_rate.png",
+        "figures/distributions.png", "figures/sensitivity.png"}) {
     EXPECT_TRUE(fs::exists(d / f)) << f;
   }
   EXPECT_EQ(read_file(d / "figures/pass_rate.png").substr(1, 3), "PNG");
@@ -130,7 +132,8 @@ TEST_F(SweepCommand, TheShardsTogetherAreTheWholeSweep) {
 
   // merge writes the canonical sorted form
   fs::remove_all(m);
-  const auto r = run_auvdive("merge " + quoted(a) + " " + quoted(b) + " --quiet --out " + quoted(m));
+  const auto r =
+      run_auvdive("merge " + quoted(a) + " " + quoted(b) + " --quiet --out " + quoted(m));
   ASSERT_EQ(r.status, 0) << r.output;
   std::string sorted;
   for (const auto& [i, line] : both) sorted += line + "\n";
@@ -141,18 +144,18 @@ TEST_F(SweepCommand, TheShardsTogetherAreTheWholeSweep) {
   EXPECT_TRUE(fs::exists(m / "figures/distributions.png"));
 
   // merging a shard with itself is harmless; a conflicting duplicate is refused
-  EXPECT_EQ(run_auvdive("merge " + quoted(a) + " " + quoted(a) + " --quiet --out " +
-                        quoted(m / "again"))
-                .status,
-            0);
+  EXPECT_EQ(
+      run_auvdive("merge " + quoted(a) + " " + quoted(a) + " --quiet --out " + quoted(m / "again"))
+          .status,
+      0);
   const auto c = temp_dir("sweep-conflict");
   fs::copy(b, c, fs::copy_options::recursive);
   auto lines = lines_of(c / "runs.jsonl");
   auto j = nlohmann::ordered_json::parse(lines[0]);
   j["index"] = 0;  // claims the index of a run of shard 1 with other content
   std::ofstream(c / "runs.jsonl", std::ios::app) << j.dump() << "\n";
-  const auto conflict = run_auvdive("merge " + quoted(a) + " " + quoted(c) + " --out " +
-                                    quoted(m / "conflict"));
+  const auto conflict =
+      run_auvdive("merge " + quoted(a) + " " + quoted(c) + " --out " + quoted(m / "conflict"));
   EXPECT_EQ(conflict.status, 2) << conflict.output;
   EXPECT_NE(conflict.output.find("run 0 is in"), std::string::npos) << conflict.output;
   for (const auto& p : {a, b, m, c}) fs::remove_all(p);
@@ -212,10 +215,9 @@ TEST_F(SweepCommand, MoreDrawsExtendTheSweepAndAnotherSweepIsRefused) {
 
   const auto other = run_auvdive("sweep " + kSweep + " --set seed=12 --out " + quoted(d));
   EXPECT_EQ(other.status, 2);
-  EXPECT_NE(other.output.find("holds results of another sweep"), std::string::npos)
-      << other.output;
-  const auto merge = run_auvdive("merge " + quoted(*whole_) + " " + quoted(d) + " --out " +
-                                 quoted(d / "m"));
+  EXPECT_NE(other.output.find("holds results of another sweep"), std::string::npos) << other.output;
+  const auto merge =
+      run_auvdive("merge " + quoted(*whole_) + " " + quoted(d) + " --out " + quoted(d / "m"));
   EXPECT_EQ(merge.status, 0) << merge.output;  // same sweep, more draws: fine
   fs::remove_all(d);
 }
@@ -253,7 +255,8 @@ TEST(SweepCommandErrors, BadInputExitsTwoNamingTheKeyBeforeAnyRun) {
       {"base: {duration: 5}\nruns: 2\nparameters:\n  perturb.mas: {uniform: {min: 1, max: 2}}\n",
        "parameters.perturb.mas: unknown scenario key"},
       // a drawn value the scenario rejects: found before anything runs
-      {"base: {duration: 5}\nruns: 2\nparameters:\n  sensors.delay_steps: {uniform: {min: 0, max: 3}}\n",
+      {"base: {duration: 5}\nruns: 2\nparameters:\n  sensors.delay_steps: {uniform: {min: 0, max: "
+       "3}}\n",
        "sensors.delay_steps: expected an integer"},
       // a run that cannot be built (no such model): found before anything runs
       {"base: {duration: 5, plant: {type: mujoco, model: no_such_model.xml}}\nruns: 2\n",

@@ -88,7 +88,8 @@ TEST(SweepFile, ErrorsNameTheFileAndTheKey) {
        "parameters.perturb.mass.uniform.mode: unknown key"},
       {base + "runs: 2\nparameters:\n  perturb.mass: {normal: {mean: 1, std: 0}}\n",
        "parameters.perturb.mass.normal.std: expected a number > 0"},
-      {base + "runs: 2\nparameters:\n  perturb.mass: {normal: {mean: 1, std: 0.01, clip: [2, 3]}}\n",
+      {base +
+           "runs: 2\nparameters:\n  perturb.mass: {normal: {mean: 1, std: 0.01, clip: [2, 3]}}\n",
        "parameters.perturb.mass.normal.clip: expected an interval holding"},
       {base + "runs: 2\nparameters:\n  controller.type: {grid: []}\n",
        "parameters.controller.type.grid: expected a non-empty list"},
@@ -255,13 +256,14 @@ TEST(SweepDraws, AddingAParameterKeepsTheOthersDraws) {
                                   "  perturb.drag: {uniform: {min: 0.7, max: 1.3}}\n",
                               "b.yaml");
   for (long i = 0; i < 5; ++i) {
-    EXPECT_EQ(make_sweep_run(a, i).scenario.perturb.drag, make_sweep_run(b, i).scenario.perturb.drag);
+    EXPECT_EQ(make_sweep_run(a, i).scenario.perturb.drag,
+              make_sweep_run(b, i).scenario.perturb.drag);
   }
 }
 
 TEST(SweepDraws, ListedSeedsAreNotDerived) {
-  const Sweep sw = parse_sweep("base: {duration: 20}\nruns: 3\nparameters:\n  waves.seed: 42\n",
-                               "s.yaml");
+  const Sweep sw =
+      parse_sweep("base: {duration: 20}\nruns: 3\nparameters:\n  waves.seed: 42\n", "s.yaml");
   std::set<std::int64_t> scenario_seeds;
   for (long i = 0; i < 3; ++i) {
     const SweepRun r = make_sweep_run(sw, i);
@@ -291,9 +293,8 @@ TEST(SweepJudge, CriteriaAgainstMetrics) {
   pass.limits = {{"max_abs_pitch_deg", "max_abs_pitch", 0.1, 5.7},
                  {"max_depth_violations", "violations.depth", 0, 0},
                  {"max_settling_time", "settling_time", 40, 40}};
-  nlohmann::ordered_json m = {{"max_abs_pitch", 0.05},
-                              {"violations", {{"depth", 0}}},
-                              {"settling_time", 30.0}};
+  nlohmann::ordered_json m = {
+      {"max_abs_pitch", 0.05}, {"violations", {{"depth", 0}}}, {"settling_time", 30.0}};
   EXPECT_TRUE(judge_run(pass, "ok", m).pass);
   m["max_abs_pitch"] = 0.2;
   m["violations"]["depth"] = 3;
@@ -318,8 +319,8 @@ TEST(SweepSensitivity, SpearmanOnRanksWithTiesAndInfinities) {
   EXPECT_NEAR(spearman({1, 2, 3, 4}, {1, 1, 2, 2}), 4.0 / std::sqrt(20.0), 1e-15);
   // +inf ranks last: y ranks (0, 2, 1) against (0, 1, 2)
   EXPECT_NEAR(spearman({1, 2, 3}, {1, INFINITY, 2}), 0.5, 1e-15);
-  EXPECT_TRUE(std::isnan(spearman(x, {2, 2, 2, 2, 2})));  // constant
-  EXPECT_TRUE(std::isnan(spearman({1, 2}, {1, 2})));       // too few
+  EXPECT_TRUE(std::isnan(spearman(x, {2, 2, 2, 2, 2})));             // constant
+  EXPECT_TRUE(std::isnan(spearman({1, 2}, {1, 2})));                 // too few
   EXPECT_NEAR(spearman({1, NAN, 2, 3}, {3, 0, 2, 1}), -1.0, 1e-15);  // NaN pairs skipped
 }
 
