@@ -72,7 +72,7 @@ function(auvdive_area name dir)
 endfunction()
 
 # controllers/: Eigen and their solvers only. No MuJoCo, no files, no clocks.
-auvdive_area(dive_model controllers/model Eigen3::Eigen)
+auvdive_area(dive_model controllers/dive_model Eigen3::Eigen)
 auvdive_area(observer controllers/observer auvdive_dive_model csdp::csdp)
 auvdive_area(mpc controllers/mpc auvdive_dive_model NLopt::nlopt)
 auvdive_area(baseline controllers/baseline auvdive_dive_model)
@@ -81,17 +81,17 @@ target_link_libraries(auvdive_controllers INTERFACE
   auvdive_dive_model auvdive_observer auvdive_mpc auvdive_baseline)
 
 # src/: the testbed.
-auvdive_area(model src/model auvdive_dive_model)
+auvdive_area(plant src/plant auvdive_dive_model)
 auvdive_area(ocean src/ocean Eigen3::Eigen)
 auvdive_area(report src/report PkgConfig::PLPLOT)
-auvdive_area(physics src/physics auvdive_model auvdive_ocean auvdive_dive_model mujoco::mujoco Threads::Threads)
-auvdive_area(sim src/sim auvdive_model auvdive_ocean auvdive_physics auvdive_controllers
+auvdive_area(physics src/physics auvdive_plant auvdive_ocean auvdive_dive_model mujoco::mujoco Threads::Threads)
+auvdive_area(sim src/sim auvdive_plant auvdive_ocean auvdive_physics auvdive_controllers
   auvdive_report yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 auvdive_area(render src/render auvdive_sim auvdive_physics auvdive_ocean mujoco::mujoco
   PkgConfig::OSMESA PkgConfig::PNG PkgConfig::PLPLOT)
 add_library(auvdive_core INTERFACE)
 target_link_libraries(auvdive_core INTERFACE
-  auvdive_model auvdive_ocean auvdive_physics auvdive_sim auvdive_render auvdive_report)
+  auvdive_plant auvdive_ocean auvdive_physics auvdive_sim auvdive_render auvdive_report)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
 add_executable(auvdive ${app_sources})
@@ -115,7 +115,7 @@ if(AUVDIVE_BUILD_TESTS)
         # progress does not stop another's tests from building); tests/app
         # and tests/sim drive the whole program.
         if(TARGET auvdive_${area} AND NOT area STREQUAL "sim")
-          target_link_libraries(test_${area} PRIVATE auvdive_${area} auvdive_model)
+          target_link_libraries(test_${area} PRIVATE auvdive_${area} auvdive_plant)
         else()
           target_link_libraries(test_${area} PRIVATE auvdive_core auvdive_controllers)
           add_dependencies(test_${area} auvdive)
@@ -141,7 +141,7 @@ if(AUVDIVE_BUILD_BENCH)
     string(REGEX REPLACE "_bench$" "" area ${name})
     add_executable(${name} ${src})
     if(TARGET auvdive_${area})
-      target_link_libraries(${name} PRIVATE auvdive_${area} auvdive_model benchmark::benchmark)
+      target_link_libraries(${name} PRIVATE auvdive_${area} auvdive_plant benchmark::benchmark)
     else()
       target_link_libraries(${name} PRIVATE auvdive_core auvdive_controllers benchmark::benchmark)
     endif()

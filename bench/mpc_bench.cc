@@ -19,8 +19,8 @@
 
 #include "bench/paper_run.h"
 #include "controllers/mpc/pc_nmol.h"
-#include "src/model/paper_model.h"
-#include "src/model/paper_plant.h"
+#include "src/plant/paper_model.h"
+#include "src/plant/paper_plant.h"
 #include "tests/mpc/allocation_counter.h"
 #include "tests/mpc/owned_qp.h"
 

@@ -10,7 +10,7 @@
 #include "controllers/observer/foso.h"
 #include "controllers/observer/lmi.h"
 #include "controllers/observer/roso.h"
-#include "src/model/paper_model.h"
+#include "src/plant/paper_model.h"
 
 namespace auvdive {
 namespace {

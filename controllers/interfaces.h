@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "controllers/model/dive_model.h"
+#include "controllers/dive_model/dive_model.h"
 
 namespace auvdive {
 

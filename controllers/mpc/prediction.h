@@ -16,7 +16,7 @@
 // carries the Taylor remainder g(x0) - dg/dx(x0) x0 otherwise.
 #pragma once
 
-#include "controllers/model/dive_model.h"
+#include "controllers/dive_model/dive_model.h"
 
 namespace auvdive {
 

@@ -1,6 +1,6 @@
 // auvdive design-observer [--json] [--set key=value]...
 //
-// The observer gains of the paper's model (src/model/paper_model.h):
+// The observer gains of the paper's model (src/plant/paper_model.h):
 // ROSO by LMI (5) of Theorem 1 and FOSO by its full-order analogue, both
 // minimizing gamma1 with CSDP, and the paper's printed ROSO gain, each with
 // the spectral radius and the H-infinity norm (w to e) of its linear error
@@ -13,7 +13,7 @@
 
 #include "controllers/observer/lmi.h"
 #include "src/app/commands.h"
-#include "src/model/paper_model.h"
+#include "src/plant/paper_model.h"
 #include "src/sim/scenario.h"
 
 namespace auvdive::app {

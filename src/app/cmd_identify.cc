@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "src/app/commands.h"
-#include "src/model/paper_model.h"
 #include "src/physics/identify.h"
+#include "src/plant/paper_model.h"
 
 namespace auvdive::app {
 namespace {

@@ -23,7 +23,7 @@
 // so heave velocity w is in the BODY frame, as in the paper's model.
 #pragma once
 
-#include "controllers/model/dive_model.h"
+#include "controllers/dive_model/dive_model.h"
 
 namespace auvdive::physics {
 

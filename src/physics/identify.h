@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "controllers/model/dive_model.h"
+#include "controllers/dive_model/dive_model.h"
 #include "src/physics/vehicle_params.h"
 
 namespace auvdive::physics {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "src/model/paper_plant.h"
+#include "src/plant/paper_plant.h"
 
 namespace auvdive::physics {
 namespace {

@@ -11,12 +11,12 @@
 #include <string>
 
 #include "controllers/interfaces.h"
-#include "src/model/plant.h"
 #include "src/ocean/wave_field.h"
 #include "src/physics/frames.h"
 #include "src/physics/hydrodynamics.h"
 #include "src/physics/passive_dispatch.h"
 #include "src/physics/vehicle_params.h"
+#include "src/plant/plant.h"
 
 namespace auvdive::physics {
 

@@ -5,7 +5,7 @@
 #include <exception>
 #include <sstream>
 
-#include "src/model/paper_plant.h"
+#include "src/plant/paper_plant.h"
 
 namespace auvdive {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "controllers/interfaces.h"
-#include "src/model/plant.h"
+#include "src/plant/plant.h"
 #include "src/sim/scenario.h"
 #include "src/sim/sensors.h"
 

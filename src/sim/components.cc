@@ -6,8 +6,8 @@
 #include "controllers/mpc/npc.h"
 #include "controllers/mpc/pc_nmol.h"
 #include "controllers/observer/observer_factory.h"
-#include "src/model/paper_model.h"
-#include "src/model/paper_plant.h"
+#include "src/plant/paper_model.h"
+#include "src/plant/paper_plant.h"
 #include "src/sim/mujoco_setup.h"
 #include "src/sim/ocean_setup.h"
 

@@ -10,9 +10,9 @@
 
 #include <memory>
 
-#include "src/model/plant.h"
 #include "src/ocean/wave_field.h"
 #include "src/physics/mujoco_plant.h"
+#include "src/plant/plant.h"
 #include "src/sim/scenario.h"
 
 namespace auvdive {

@@ -6,9 +6,9 @@
 
 #include <memory>
 
-#include "src/model/paper_plant.h"
 #include "src/ocean/morison.h"
 #include "src/ocean/wave_field.h"
+#include "src/plant/paper_plant.h"
 #include "src/sim/scenario.h"
 
 namespace auvdive {

@@ -5,7 +5,7 @@
 #include <deque>
 #include <random>
 
-#include "controllers/model/dive_model.h"
+#include "controllers/dive_model/dive_model.h"
 
 namespace auvdive {
 

@@ -1,4 +1,4 @@
-#include "controllers/model/dive_model.h"
+#include "controllers/dive_model/dive_model.h"
 
 #include <gtest/gtest.h>
 

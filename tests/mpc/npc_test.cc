@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "controllers/mpc/pc_nmol.h"
-#include "src/model/paper_model.h"
-#include "src/model/paper_plant.h"
+#include "src/plant/paper_model.h"
+#include "src/plant/paper_plant.h"
 
 namespace auvdive {
 namespace {

@@ -12,8 +12,8 @@
 
 #include "controllers/mpc/pc_nmol.h"
 #include "controllers/mpc/qp.h"
-#include "src/model/paper_model.h"
-#include "src/model/paper_plant.h"
+#include "src/plant/paper_model.h"
+#include "src/plant/paper_plant.h"
 #include "tests/mpc/owned_qp.h"
 
 namespace auvdive::testing {

@@ -12,7 +12,7 @@
 #include <fstream>
 
 #include "controllers/observer/hinf_norm.h"
-#include "src/model/paper_model.h"
+#include "src/plant/paper_model.h"
 
 namespace auvdive {
 namespace {

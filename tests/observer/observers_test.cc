@@ -11,8 +11,8 @@
 #include "controllers/observer/foso.h"
 #include "controllers/observer/observer_factory.h"
 #include "controllers/observer/roso.h"
-#include "src/model/paper_model.h"
-#include "src/model/paper_plant.h"
+#include "src/plant/paper_model.h"
+#include "src/plant/paper_plant.h"
 
 namespace auvdive {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "src/model/paper_model.h"
 #include "src/physics/mujoco_plant.h"
+#include "src/plant/paper_model.h"
 
 namespace auvdive::physics {
 namespace {

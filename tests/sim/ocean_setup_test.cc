@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "src/model/paper_model.h"
+#include "src/plant/paper_model.h"
 
 namespace auvdive {
 namespace {

@@ -6,7 +6,7 @@
 #include <functional>
 
 #include "controllers/interfaces.h"
-#include "src/model/plant.h"
+#include "src/plant/plant.h"
 
 namespace auvdive {
 

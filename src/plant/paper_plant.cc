@@ -1,4 +1,4 @@
-#include "src/model/paper_plant.h"
+#include "src/plant/paper_plant.h"
 
 #include <algorithm>
 #include <sstream>

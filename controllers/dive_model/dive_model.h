@@ -9,7 +9,7 @@
 //
 // B is stored in the input order [bow, stern]. The paper's printed B has
 // its columns in the order [stern, bow] (column 1 acts aft of the centre of
-// gravity, column 2 forward of it); src/model/paper_model.cc is the one
+// gravity, column 2 forward of it); src/plant/paper_model.cc is the one
 // place that reorders them.
 #pragma once
 

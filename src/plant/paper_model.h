@@ -2,7 +2,7 @@
 // printed (see the paper digest, Sec. 2), and the Euler model as a plant.
 #pragma once
 
-#include "controllers/model/dive_model.h"
+#include "controllers/dive_model/dive_model.h"
 
 namespace auvdive {
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "controllers/model/dive_model.h"
+#include "controllers/dive_model/dive_model.h"
 
 namespace auvdive {
 

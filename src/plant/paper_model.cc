@@ -1,4 +1,4 @@
-#include "src/model/paper_model.h"
+#include "src/plant/paper_model.h"
 
 namespace auvdive {
 

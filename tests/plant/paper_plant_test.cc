@@ -1,10 +1,10 @@
-#include "src/model/paper_plant.h"
+#include "src/plant/paper_plant.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "src/model/paper_model.h"
+#include "src/plant/paper_model.h"
 
 namespace auvdive {
 namespace {
