@@ -6,10 +6,10 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "controllers/dive_model/units.h"
+
 namespace auvdive::render {
 namespace {
-
-constexpr double kDeg = 180.0 / M_PI;
 
 // Axis range of a series and its reference over the whole run, padded, so
 // the panel does not rescale while the run plays.
@@ -78,7 +78,7 @@ Hud::Hud(HudLabels labels, HudSeries series)
   }
   fixed_range(series_.depth, series_.depth_ref, 1.0, 0.5, &depth_fig_->range[1][0],
               &depth_fig_->range[1][1]);
-  fixed_range(series_.pitch, series_.pitch_ref, kDeg, 2.0, &pitch_fig_->range[1][0],
+  fixed_range(series_.pitch, series_.pitch_ref, kRadToDeg, 2.0, &pitch_fig_->range[1][0],
               &pitch_fig_->range[1][1]);
 }
 
@@ -111,8 +111,8 @@ void Hud::draw(int k, mjrRect viewport, const mjrContext* con) {
   std::snprintf(names, sizeof(names), "time\ndepth\npitch\nbow\nstern");
   std::snprintf(values, sizeof(values),
                 "%.2f s\n%.2f m  (ref %.2f)\n%+.1f deg  (ref %+.1f)\n%+.1f deg\n%+.1f deg", s.t[k],
-                s.depth[k], s.depth_ref[k], s.pitch[k] * kDeg, s.pitch_ref[k] * kDeg,
-                s.bow[k] * kDeg, s.stern[k] * kDeg);
+                s.depth[k], s.depth_ref[k], s.pitch[k] * kRadToDeg, s.pitch_ref[k] * kRadToDeg,
+                s.bow[k] * kRadToDeg, s.stern[k] * kRadToDeg);
   mjr_overlay(mjFONT_SHADOW, mjGRID_TOPLEFT, viewport, names, values, con);
 
   // top right: who controls, in what sea
@@ -124,7 +124,7 @@ void Hud::draw(int k, mjrRect viewport, const mjrContext* con) {
 
   // bottom right: the panels, stacked
   fill_panel(depth_fig_.get(), s.depth, s.depth_ref, 1.0, k);
-  fill_panel(pitch_fig_.get(), s.pitch, s.pitch_ref, kDeg, k);
+  fill_panel(pitch_fig_.get(), s.pitch, s.pitch_ref, kRadToDeg, k);
   const int w = std::max(120, viewport.width * 3 / 10);
   const int h = std::max(60, viewport.height * 23 / 100);
   const mjrRect pitch_rect{viewport.left + viewport.width - w, viewport.bottom, w, h};

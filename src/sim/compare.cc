@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "controllers/dive_model/units.h"
 #include "src/report/plot.h"
 #include "src/sim/csv_table.h"
 #include "src/sim/metrics.h"
@@ -18,8 +19,6 @@ namespace auvdive {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 struct RunData {
   std::string dir, label;

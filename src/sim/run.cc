@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "controllers/dive_model/units.h"
 #include "src/physics/mujoco_plant.h"
 #include "src/report/plot.h"
 #include "src/sim/components.h"
@@ -93,8 +94,6 @@ nlohmann::json make_summary(const Scenario& s, const LoopResult& loop, const Met
 }
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 std::vector<double> column(const std::vector<LogRow>& rows, double (*get)(const LogRow&)) {
   std::vector<double> v;

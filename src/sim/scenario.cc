@@ -13,12 +13,12 @@
 #include <set>
 #include <sstream>
 
+#include "controllers/dive_model/units.h"
 #include "src/sim/yaml_input.h"
 
 namespace auvdive {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 enum class Kind { kDouble, kInt, kInt64, kString, kBool, kDepthRef };
@@ -48,7 +48,7 @@ Field real(std::string path, std::function<void*(Scenario&)> ref, double lo, dou
     const std::string x(suffix);
     return f.path.size() > x.size() && f.path.compare(f.path.size() - x.size(), x.size(), x) == 0;
   };
-  if (ends_with("_deg") || ends_with("_deg_s")) f.scale = kDeg;
+  if (ends_with("_deg") || ends_with("_deg_s")) f.scale = kDegToRad;
   return f;
 }
 Field integer(std::string path, std::function<void*(Scenario&)> ref, double lo, double hi) {

@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "controllers/dive_model/units.h"
 #include "src/sim/yaml_input.h"
 
 namespace auvdive {
@@ -23,7 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-constexpr double kDeg = M_PI / 180.0;
 constexpr double kMaxSeed = 9.0e15;  // scenario seeds are integers below this
 constexpr long kMaxRuns = 100000000;
 
@@ -406,12 +406,12 @@ const std::vector<PassCriterionInfo>& pass_criteria_table() {
       {"max_depth_rmse_settled", "depth_rmse_settled", 1.0},
       {"max_settling_time", "settling_time", 1.0},
       {"max_depth_overshoot", "depth_overshoot", 1.0},
-      {"max_pitch_rmse_deg", "pitch_rmse", kDeg},
-      {"max_abs_pitch_deg", "max_abs_pitch", kDeg},
-      {"max_abs_bow_deg", "max_abs_bow", kDeg},
-      {"max_abs_stern_deg", "max_abs_stern", kDeg},
-      {"max_abs_bow_rate_deg_s", "max_abs_bow_rate", kDeg},
-      {"max_abs_stern_rate_deg_s", "max_abs_stern_rate", kDeg},
+      {"max_pitch_rmse_deg", "pitch_rmse", kDegToRad},
+      {"max_abs_pitch_deg", "max_abs_pitch", kDegToRad},
+      {"max_abs_bow_deg", "max_abs_bow", kDegToRad},
+      {"max_abs_stern_deg", "max_abs_stern", kDegToRad},
+      {"max_abs_bow_rate_deg_s", "max_abs_bow_rate", kDegToRad},
+      {"max_abs_stern_rate_deg_s", "max_abs_stern_rate", kDegToRad},
       {"max_fin_violations", "violations.fins", 1.0},
       {"max_rate_violations", "violations.rate", 1.0},
       {"max_pitch_violations", "violations.pitch", 1.0},

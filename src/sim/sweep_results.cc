@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "controllers/dive_model/units.h"
 #include "src/report/plot.h"
 #include "src/sim/metrics.h"
 #include "src/sim/sweep.h"
@@ -16,8 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 // The metric columns of summary.csv, in order.
 const std::vector<std::string>& csv_metrics() {
