@@ -43,7 +43,7 @@ void observer_sample(benchmark::State& state, MakeObserver make) {
   long k = 0;
   for (auto _ : state) {
     const Vector2 u(0.1 * std::sin(0.05 * k), -0.1 * std::cos(0.03 * k));
-    benchmark::DoNotOptimize(obs.estimate({m.output(x), x}));
+    benchmark::DoNotOptimize(obs.estimate(m.output(x)));
     obs.propagate(u);
     x = m.step(x, u);
     ++k;

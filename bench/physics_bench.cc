@@ -23,19 +23,21 @@ std::shared_ptr<const ocean::WaveField> sea_state_3() {
 
 // The integrator of every benchmark (plant.integrator): AUVDIVE_INTEGRATOR
 // in the environment, default euler (the scenario's default).
-std::string integrator() {
-  const char* e = std::getenv("AUVDIVE_INTEGRATOR");
-  return e ? e : "euler";
+MujocoIntegrator integrator() {
+  const std::string e = std::getenv("AUVDIVE_INTEGRATOR") ? std::getenv("AUVDIVE_INTEGRATOR") : "";
+  return e == "rk4"        ? MujocoIntegrator::kRk4
+         : e == "implicit" ? MujocoIntegrator::kImplicit
+                           : MujocoIntegrator::kEuler;
 }
 
 MujocoPlantConfig config(bool hydro, std::shared_ptr<const ocean::WaveField> waves,
                          double wave_period = 0.02) {
   MujocoPlantConfig c;
-  c.integrator = integrator();
+  c.step.integrator = integrator();
   c.model_path = kModel;
   c.hydrodynamics = hydro;
   c.waves = std::move(waves);
-  c.wave_update_period = wave_period;
+  c.step.wave_update_period = wave_period;
   return c;
 }
 
@@ -64,8 +66,10 @@ void run_steps(benchmark::State& state, const MujocoPlantConfig& c) {
 void BM_MujocoStepBare(benchmark::State& state) {
   // mj_step of the model alone, no callback work.
   ModelPtr m = load_mjcf(kModel);
-  const std::string i = integrator();
-  m->opt.integrator = i == "euler" ? mjINT_EULER : i == "rk4" ? mjINT_RK4 : mjINT_IMPLICIT;
+  const MujocoIntegrator i = integrator();
+  m->opt.integrator = i == MujocoIntegrator::kRk4        ? mjINT_RK4
+                      : i == MujocoIntegrator::kImplicit ? mjINT_IMPLICIT
+                                                         : mjINT_EULER;
   DataPtr d(mj_makeData(m.get()));
   for (auto _ : state) mj_step(m.get(), d.get());
 }

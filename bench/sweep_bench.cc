@@ -3,7 +3,7 @@
 // controller), and running the study's 100 s MuJoCo scenario.
 #include <benchmark/benchmark.h>
 
-#include "src/sim/components.h"
+#include "src/sim/closed_loop.h"
 #include "src/sim/ocean_setup.h"
 #include "src/sim/sweep.h"
 
@@ -32,13 +32,18 @@ void BM_WaveField(benchmark::State& state) {
 }
 BENCHMARK(BM_WaveField)->Unit(benchmark::kMillisecond);
 
-void BM_BuildLoopParts(benchmark::State& state) {
+// The run's model (with its sea) and the loop's parts, as a sweep's
+// preflight builds them.
+void BM_BuildLoop(benchmark::State& state) {
   const Scenario s = make_sweep_run(study(), state.range(0)).scenario;
-  const auto waves = make_wave_field(s);
-  for (auto _ : state) benchmark::DoNotOptimize(make_loop_parts(s, waves));
-  state.SetLabel(s.controller.type);
+  for (auto _ : state) {
+    const RunModel model = build_run_model(s);
+    ClosedLoop loop(model);
+    benchmark::DoNotOptimize(&loop);
+  }
+  state.SetLabel(choice_name("controller.type", s.controller.type));
 }
-BENCHMARK(BM_BuildLoopParts)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildLoop)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // One whole 100 s run as the sweep does it (no files).
 void BM_StudyRun(benchmark::State& state) {
@@ -47,7 +52,7 @@ void BM_StudyRun(benchmark::State& state) {
   opt.quiet = true;
   opt.figures = false;
   for (auto _ : state) benchmark::DoNotOptimize(execute_run(run.scenario, opt));
-  state.SetLabel(run.scenario.controller.type);
+  state.SetLabel(choice_name("controller.type", run.scenario.controller.type));
 }
 BENCHMARK(BM_StudyRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 

@@ -12,32 +12,18 @@
 
 namespace auvdive {
 
-// What an observer sees at sample k.
-struct ObserverSample {
-  Vector2 y;       // measured [depth, pitch] at k (with sensor noise)
-  Vector4 x_true;  // the plant's true state, used only by the `truth` observer
-};
-
 class Observer {
  public:
   virtual ~Observer() = default;
   virtual std::string name() const = 0;
   // Restart from the estimate x0 (the observer's own initial guess).
   virtual void reset(const Vector4& x0) = 0;
-  // The estimate x_hat(k) given the measurement at k.
-  virtual Vector4 estimate(const ObserverSample& s) = 0;
+  // The estimate x_hat(k) given the measurement y(k) = [depth, pitch] (with
+  // sensor noise).
+  virtual Vector4 estimate(const Vector2& y) = 0;
   // Advance the observer's internal state to k+1 with the input u(k) that
   // was applied over [k, k+1) ([bow, stern], radians).
   virtual void propagate(const Vector2& u) = 0;
-};
-
-// The observer that returns the plant's true state (full state feedback).
-class TruthObserver final : public Observer {
- public:
-  std::string name() const override { return "truth"; }
-  void reset(const Vector4&) override {}
-  Vector4 estimate(const ObserverSample& s) override { return s.x_true; }
-  void propagate(const Vector2&) override {}
 };
 
 // Status of one controller step; QP-based controllers fill it in, others
@@ -49,6 +35,7 @@ enum class SolveStatus {
   kInfeasible,     // hard bounds contradict each other; a safe move was applied
   kFallback,       // the solver failed; the previous plan's next move was applied
   kUnconstrained,  // the unconstrained optimum satisfied every constraint
+  kExternal,       // no solver ran: the command came from outside the loop
 };
 const char* solve_status_name(SolveStatus s);
 

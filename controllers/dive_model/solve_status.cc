@@ -16,6 +16,8 @@ const char* solve_status_name(SolveStatus s) {
       return "fallback";
     case SolveStatus::kUnconstrained:
       return "unconstrained";
+    case SolveStatus::kExternal:
+      return "external";
   }
   return "?";
 }

@@ -16,6 +16,7 @@
 
 namespace auvdive {
 
+// The one home of these settings: PcNmolConfig and NpcConfig hold one.
 struct HorizonSpec {
   int horizon = 30;            // Np: predicted steps
   int control_horizon = 2;     // Nu: free moves (1 <= Nu <= Np)
@@ -33,21 +34,6 @@ struct HorizonSpec {
 
 // Throws std::invalid_argument naming the offending field.
 void validate_horizon(const HorizonSpec& spec);
-
-// The horizon part of a predictive controller's settings (PcNmolConfig,
-// NpcConfig: the fields of HorizonSpec under the same names).
-template <class Config>
-HorizonSpec horizon_spec_of(const Config& c) {
-  HorizonSpec s;
-  s.horizon = c.horizon;
-  s.control_horizon = c.control_horizon;
-  s.output_weight = c.output_weight;
-  s.input_weight = c.input_weight;
-  s.actuator = c.actuator;
-  s.outputs = c.outputs;
-  s.period = c.period;
-  return s;
-}
 
 // What every predictive controller checks of its prediction model: finite
 // matrices, Ts equal to the control period, a finite positive soft-bound

@@ -15,10 +15,6 @@ constexpr double kMinFeasibilityTolerance = 1e-9;
 
 }  // namespace
 
-HorizonSpec NpcConfig::horizon_spec() const {
-  return horizon_spec_of(*this);
-}
-
 void predict_nonlinear(const DiveModel& model, const HorizonSpec& spec, const Vector4& x0,
                        const Vector2& u_prev, const Eigen::Ref<const Eigen::VectorXd>& dU,
                        NonlinearPrediction* out) {
@@ -153,10 +149,10 @@ struct NpcCallbacks {
 };
 
 NpcController::NpcController(NpcConfig config)
-    : cfg_(std::move(config)), spec_(cfg_.horizon_spec()) {
+    : cfg_(std::move(config)), spec_(cfg_.horizon) {
   // Validate everything a step relies on.
   validate_horizon(spec_);
-  validate_prediction_settings("npc", cfg_.model, cfg_.period, cfg_.soft_penalty);
+  validate_prediction_settings("npc", cfg_.model, spec_.period, cfg_.soft_penalty);
   if (cfg_.max_iterations < 1) throw std::invalid_argument("npc: max_iterations must be >= 1");
   if (!std::isfinite(cfg_.max_time) || cfg_.max_time < 0.0) {
     throw std::invalid_argument("npc: max_time must be finite and >= 0");

@@ -69,15 +69,9 @@ class opt;
 namespace auvdive {
 
 struct NpcConfig {
-  DiveModel model;             // prediction model f (Ts must equal period)
-  int horizon = 30;            // Np
-  int control_horizon = 2;     // Nu
-  double output_weight = 1.0;  // Q = output_weight * I
-  double input_weight = 10.0;  // R = input_weight * I (on the moves)
+  DiveModel model;             // prediction model f (Ts must equal horizon.period)
+  HorizonSpec horizon;         // Np, Nu, weights, bounds, period
   double soft_penalty = 1e4;   // exact L1 penalty per m or rad of output violation
-  ActuatorLimits actuator;
-  OutputLimits outputs;
-  double period = 0.1;  // Ts [s]
 
   int max_iterations = 50;  // NLopt maxeval per program
   double max_time = 0.05;   // NLopt maxtime per program [s]; 0: no limit
@@ -85,9 +79,6 @@ struct NpcConfig {
   // tolerance (m, rad) within which a bound counts as met.
   double tolerance = 1e-6;
   bool force_failure = false;  // testing: every solve stops with nlopt::forced_stop
-
-  // The horizon part of the settings (the same as PC-NMOL's).
-  HorizonSpec horizon_spec() const;
 };
 
 // The nonlinear prediction over the horizon for given moves, with its

@@ -18,19 +18,11 @@ constexpr double kSoftThreshold = 1e-6;
 
 }  // namespace
 
-HorizonSpec PcNmolConfig::horizon_spec() const {
-  return horizon_spec_of(*this);
-}
-
-bool parse_qp_solver(const char* name, QpBackend* out) {
-  return parse_qp_backend(name, out);
-}
-
 PcNmolController::PcNmolController(PcNmolConfig config)
-    : cfg_(std::move(config)), spec_(cfg_.horizon_spec()) {
+    : cfg_(std::move(config)), spec_(cfg_.horizon) {
   // Validate everything a step relies on.
   validate_horizon(spec_);
-  validate_prediction_settings("pc-nmol", cfg_.model, cfg_.period, cfg_.soft_penalty);
+  validate_prediction_settings("pc-nmol", cfg_.model, spec_.period, cfg_.soft_penalty);
   HildrethSettings hildreth;
   hildreth.max_iterations = cfg_.hildreth_max_iterations;
   hildreth.tolerance = cfg_.hildreth_tolerance;

@@ -54,11 +54,8 @@
 namespace auvdive {
 
 struct PcNmolConfig {
-  DiveModel model;             // prediction model (Ts must equal period)
-  int horizon = 30;            // Np
-  int control_horizon = 2;     // Nu
-  double output_weight = 1.0;  // Q = output_weight * I
-  double input_weight = 10.0;  // R = input_weight * I (on the moves)
+  DiveModel model;      // prediction model (Ts must equal horizon.period)
+  HorizonSpec horizon;  // Np, Nu, weights, bounds, period
   QpBackend qp_solver = QpBackend::kActiveSet;
   // paper: A + dg/dx at the previous sample's estimate, no offset (as
   // printed); taylor and quasi-lpv: about the current estimate.
@@ -69,18 +66,10 @@ struct PcNmolConfig {
   // solved a QP with the same rows) instead of from zero.
   bool hildreth_warm_start = true;
   double soft_penalty = 1e4;  // exact L1 penalty per m or rad of output violation
-  ActuatorLimits actuator;
-  OutputLimits outputs;
-  double period = 0.1;  // Ts [s]
-
-  // The horizon part of the settings (shared with other predictive controllers).
-  HorizonSpec horizon_spec() const;
 };
 
 // Parses "active-set" and "hildreth" (the scenario's controller.qp_solver);
 // returns false on anything else.
-bool parse_qp_solver(const char* name, QpBackend* out);
-
 class PcNmolController final : public Controller {
  public:
   // Throws std::invalid_argument naming the field of a bad configuration.

@@ -27,8 +27,8 @@ void FosoObserver::reset(const Vector4& x0) {
   have_sample_ = false;
 }
 
-Vector4 FosoObserver::estimate(const ObserverSample& s) {
-  y_ = s.y;
+Vector4 FosoObserver::estimate(const Vector2& y) {
+  y_ = y;
   have_sample_ = true;
   return x_hat_;
 }

@@ -34,7 +34,7 @@ class FosoObserver final : public Observer {
 
   std::string name() const override { return "foso"; }
   void reset(const Vector4& x0) override;
-  Vector4 estimate(const ObserverSample& s) override;
+  Vector4 estimate(const Vector2& y) override;
   // Throws std::logic_error if no estimate was made since the last call.
   void propagate(const Vector2& u) override;
 

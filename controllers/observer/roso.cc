@@ -40,13 +40,13 @@ void RosoObserver::reset(const Vector4& x0) {
   have_sample_ = false;
 }
 
-Vector4 RosoObserver::estimate(const ObserverSample& s) {
+Vector4 RosoObserver::estimate(const Vector2& y) {
   // chi(0) = z1_hat(0) - G y(0) once the first measurement is known
   if (!chi_set_) {
-    chi_ = z1_initial_ - G_ * s.y;
+    chi_ = z1_initial_ - G_ * y;
     chi_set_ = true;
   }
-  y_ = s.y;
+  y_ = y;
   Vector4 z;
   z << chi_ + G_ * y_, y_;
   x_hat_ = part_.T_inv * z;

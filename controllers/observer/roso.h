@@ -44,7 +44,7 @@ class RosoObserver final : public Observer {
 
   std::string name() const override { return "roso"; }
   void reset(const Vector4& x0) override;
-  Vector4 estimate(const ObserverSample& s) override;
+  Vector4 estimate(const Vector2& y) override;
   // Throws std::logic_error if no estimate was made since the last call.
   void propagate(const Vector2& u) override;
 

@@ -85,7 +85,7 @@ int design_observer_command(const DesignObserverArgs& a) {
   // the two designs on the paper's model, and the paper's printed gain
   const DiveModel model = paper_model();
   LmiDesignOptions options;
-  options.lipschitz = s.observer.lipschitz;
+  options.lipschitz = s.observer.design.lipschitz;
   const RosoDesign roso = design_roso(model, options);
   const FosoDesign foso = design_foso(model, options);
   const RosoPartition part = partition_model(model, default_transform(model));

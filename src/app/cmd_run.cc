@@ -39,9 +39,9 @@ int run_command(const RunArgs& a) {
   }
   if (!a.camera.empty()) overrides.push_back({"render.camera", a.camera});
   const Scenario s = load_scenario(a.scenario, overrides);
-  if (a.render && s.plant.type != "mujoco") {
+  if (a.render && s.plant.type != PlantType::kMujoco) {
     throw ScenarioError(a.scenario + ": --render draws MuJoCo runs; plant.type is '" +
-                        s.plant.type + "' (expected 'mujoco')");
+                        choice_name("plant.type", s.plant.type) + "' (expected 'mujoco')");
   }
   RunOptions opt;
   opt.out_dir = a.out.empty() ? "renders/" + s.name : a.out;

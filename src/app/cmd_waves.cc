@@ -66,11 +66,12 @@ int waves_command(const WavesArgs& a) {
   // The sea and the load the paper plant would be given.
   const auto waves = make_wave_field(s);
   const WaveLoadFn load = paper_plant_wave_load(s, waves);
-  const ocean::SeaSpec spec = sea_spec_from(s);
+  const ocean::SeaSpec& spec = s.waves.sea;
+  const std::string spectrum = choice_name("waves.spectrum", spec.spectrum);
   const double depth =
       std::max(s.initial.depth, s.reference.depth.empty() ? 0.0 : s.reference.depth.back().second);
   const double speed = s.vehicle.speed;
-  const double period = s.controller.period;
+  const double period = s.controller.period();
 
   // The vehicle's record at the control period.
   std::vector<double> t, eta, force, moment;
@@ -120,10 +121,10 @@ int waves_command(const WavesArgs& a) {
   const ocean::TargetSpectrum target(spec);
   json j;
   j["scenario"] = s.name;
-  j["spectrum"] = s.waves.spectrum;
+  j["spectrum"] = spectrum;
   j["significant_height"] = spec.significant_height;
   j["period"] = spec.period;
-  j["period_convention"] = s.waves.period_convention;
+  j["period_convention"] = choice_name("waves.period_convention", spec.convention);
   j["peak_period"] = number(target.peak_period());
   j["heading_deg"] = spec.heading * 180.0 / M_PI;
   j["heading_convention"] = "0 = following sea (waves travel along the course)";
@@ -210,13 +211,13 @@ int waves_command(const WavesArgs& a) {
 
   if (waves->is_calm()) {
     std::printf("%s: calm sea (waves.spectrum: %s), no wave loads\n  wrote %s\n", s.name.c_str(),
-                s.waves.spectrum.c_str(), out.c_str());
+                spectrum.c_str(), out.c_str());
     return 0;
   }
   std::printf(
       "%s: %s sea, Hs %.2f m (realized %.3f m), T0 %.2f s (realized %.2f s), %zu "
       "components over %.2f-%.2f rad/s\n",
-      s.name.c_str(), s.waves.spectrum.c_str(), spec.significant_height,
+      s.name.c_str(), spectrum.c_str(), spec.significant_height,
       j["hs_estimate"].get<double>(), target.peak_period(),
       realized_peak > 0 ? 2 * M_PI / realized_peak : 0.0, waves->components().size(),
       spec.omega_min, spec.omega_max);

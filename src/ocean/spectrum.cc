@@ -55,32 +55,6 @@ double jonswap_excess_moment(double gamma, int order) {
 
 }  // namespace
 
-bool parse_spectrum(const std::string& name, SpectrumType* out) {
-  if (name == "none") {
-    *out = SpectrumType::kNone;
-  } else if (name == "pierson-moskowitz") {
-    *out = SpectrumType::kPiersonMoskowitz;
-  } else if (name == "jonswap") {
-    *out = SpectrumType::kJonswap;
-  } else {
-    return false;
-  }
-  return true;
-}
-
-bool parse_period_convention(const std::string& name, PeriodConvention* out) {
-  if (name == "peak") {
-    *out = PeriodConvention::kPeak;
-  } else if (name == "mean") {
-    *out = PeriodConvention::kMean;
-  } else if (name == "zero-crossing") {
-    *out = PeriodConvention::kZeroCrossing;
-  } else {
-    return false;
-  }
-  return true;
-}
-
 void validate_sea_spec(const SeaSpec& spec) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("SeaSpec: " + what); };
   if (!(spec.significant_height >= 0.0) || !std::isfinite(spec.significant_height)) {

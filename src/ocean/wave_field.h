@@ -24,11 +24,6 @@ namespace auvdive::ocean {
 enum class SpectrumType { kNone, kPiersonMoskowitz, kJonswap };
 enum class PeriodConvention { kPeak, kMean, kZeroCrossing };
 
-// Parsers for the scenario's names ("none", "pierson-moskowitz", "jonswap";
-// "peak", "mean", "zero-crossing"). Return false on anything else.
-bool parse_spectrum(const std::string& name, SpectrumType* out);
-bool parse_period_convention(const std::string& name, PeriodConvention* out);
-
 struct SeaSpec {
   SpectrumType spectrum = SpectrumType::kPiersonMoskowitz;
   double significant_height = 0.88;  // Hs [m]

@@ -15,9 +15,9 @@ IdentifiedModel identify_dive_model(const IdentifyOptions& opt) {
   MujocoPlantConfig cfg;
   cfg.model_path = opt.model_path;
   cfg.speed = opt.speed;
-  cfg.timestep = opt.timestep;
-  cfg.integrator = opt.integrator;
-  cfg.wave_update_period = 0.0;
+  cfg.step.timestep = opt.timestep;
+  cfg.step.integrator = opt.integrator;
+  cfg.step.wave_update_period = 0.0;
   cfg.perturb = opt.perturb;
   // The fins are placed at their perturbed angle, not slewed there.
   cfg.limits.rate_limit = 1e6;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "controllers/dive_model/dive_model.h"
+#include "src/physics/mujoco_plant.h"
 #include "src/physics/vehicle_params.h"
 
 namespace auvdive::physics {
@@ -19,7 +20,7 @@ struct IdentifyOptions {
   double depth = 3.5;    // depth of the operating point [m]
   double Ts = 0.1;       // sample period [s]
   double timestep = 0.001;
-  std::string integrator = "euler";
+  MujocoIntegrator integrator = MujocoIntegrator::kEuler;
   int random_runs = 24;  // besides the 12 one-at-a-time +- runs
   std::uint64_t seed = 1;
   // Perturbation amplitudes: w [m/s], q [rad/s], z [m], theta [rad], fins [rad].

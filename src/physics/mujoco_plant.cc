@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "src/plant/paper_plant.h"
+#include "src/plant/actuator.h"
 
 namespace auvdive::physics {
 namespace {
@@ -60,23 +60,28 @@ MujocoPlant::MujocoPlant(const MujocoPlantConfig& config)
   mjModel* m = model_.get();
   VehicleParams params = load_vehicle_params(m, config.model_path);
   apply_perturbation(config.perturb, m, &params);
-  if (config.timestep > 0) m->opt.timestep = config.timestep;
-  if (config.integrator == "euler") {
-    m->opt.integrator = mjINT_EULER;
-  } else if (config.integrator == "rk4") {
-    m->opt.integrator = mjINT_RK4;
-  } else if (config.integrator == "implicit") {
-    m->opt.integrator = mjINT_IMPLICIT;
-  } else if (!config.integrator.empty()) {
-    throw std::invalid_argument(config.model_path + ": unknown integrator \"" + config.integrator +
-                                "\" (euler, rk4 or implicit)");
+  if (config.step.timestep > 0) m->opt.timestep = config.step.timestep;
+  switch (config.step.integrator) {
+    case MujocoIntegrator::kEuler:
+      m->opt.integrator = mjINT_EULER;
+      break;
+    case MujocoIntegrator::kRk4:
+      m->opt.integrator = mjINT_RK4;
+      break;
+    case MujocoIntegrator::kImplicit:
+      m->opt.integrator = mjINT_IMPLICIT;
+      break;
+    case MujocoIntegrator::kAsModel:
+      break;
   }
   data_.reset(mj_makeData(m));
   if (!data_) throw std::invalid_argument(config.model_path + ": MuJoCo could not allocate data");
   mj_setConst(m, data_.get());
   hydro_ = std::make_unique<Hydrodynamics>(std::move(params), config.waves,
-                                           config.wave_update_period, config.wave_scale);
-  if (config.hydrodynamics) registration_ = std::make_unique<PassiveRegistration>(m, hydro_.get());
+                                           config.step.wave_update_period, config.wave_scale);
+  if (config.hydrodynamics) {
+    registration_ = std::make_unique<PassiveRegistration>(data_.get(), hydro_.get());
+  }
   reset(Vector4::Zero());
 }
 
@@ -99,6 +104,7 @@ void MujocoPlant::reset(const Vector4& x0) {
   mj_resetData(m, d);
   write_pose(params(), pose_from_state(x0, speed_), d);
   servo_ref_.setZero();
+  applied_.setZero();
   thrust_ff_ = trim_thrust(pose());
   thrust_integral_ = 0.0;
   thrust_ = thrust_ff_;
@@ -118,7 +124,7 @@ void MujocoPlant::set_pose(const SnamePose& p, const Vector2& fin_angles) {
     d->qvel[fin.joint_dof] = 0.0;
     d->ctrl[fin.servo] = hinge_from_fin_deflection(fin_angles[f]);
   }
-  servo_ref_ = fin_angles;
+  servo_ref_ = applied_ = fin_angles;
   thrust_ff_ = trim_thrust(p);
   thrust_integral_ = 0.0;
   hydro_->reset();
@@ -138,6 +144,11 @@ Vector2 MujocoPlant::wave_load() const {
 
 bool MujocoPlant::step(const Vector2& u_cmd) {
   if (!failure_.empty()) return false;
+  if (registration_ && !passive_dispatcher_installed()) {
+    failure_ = "mjcb_passive no longer points at auvdive's dispatcher (something in the process "
+               "replaced it): the hydrodynamics would be skipped";
+    return false;
+  }
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   const VehicleParams& p = params();
@@ -159,13 +170,14 @@ bool MujocoPlant::step(const Vector2& u_cmd) {
   mj_step(m, d);
   check_health();
   if (!failure_.empty()) return false;
-  if (step_callback_) step_callback_(m, d);
+  if (substep_hook_) substep_hook_(*this);
   return true;
 }
 
 bool MujocoPlant::advance(const Vector2& u_cmd, double period) {
   const double dt = model_->opt.timestep;
   const long steps = std::max(1L, std::lround(period / dt));
+  applied_ = slew_and_saturate(applied_, u_cmd, config_.limits, period);
   for (long i = 0; i < steps; ++i) {
     if (!step(u_cmd)) return false;
   }

@@ -38,12 +38,25 @@ ModelPtr load_mjcf(const std::string& path);
 SnamePose read_pose(const VehicleParams& p, const mjData* d);
 void write_pose(const VehicleParams& p, const SnamePose& pose, mjData* d);
 
+enum class MujocoIntegrator {
+  kEuler,     // semi-implicit Euler (joint damping implicit): the default
+  kRk4,       // fourth-order Runge-Kutta
+  kImplicit,  // implicit in the velocity (MuJoCo 2.2 does not differentiate mjcb_passive)
+  kAsModel,   // whatever the MJCF's <option> says
+};
+
+// How MuJoCo steps the vehicle (scenario keys plant.timestep,
+// plant.integrator, plant.wave_update_period).
+struct MujocoStepSettings {
+  double timestep = 0.001;  // MuJoCo step [s]; <= 0 keeps the MJCF's
+  MujocoIntegrator integrator = MujocoIntegrator::kEuler;
+  double wave_update_period = 0.02;  // [s]; 0 = exact kinematics every evaluation
+};
+
 struct MujocoPlantConfig {
   std::string model_path;
-  double speed = 1.832;              // surge speed the thruster holds [m/s]
-  double timestep = 0.001;           // MuJoCo step [s]; <= 0 keeps the MJCF's
-  std::string integrator = "euler";  // euler | rk4 | implicit; "" keeps the MJCF's
-  double wave_update_period = 0.02;  // [s]; 0 = exact kinematics every evaluation
+  double speed = 1.832;  // surge speed the thruster holds [m/s]
+  MujocoStepSettings step;
   ActuatorLimits limits;             // servo deflection and slew limits
   VehiclePerturbation perturb;
   std::shared_ptr<const ocean::WaveField> waves;  // null: calm water
@@ -67,12 +80,13 @@ class MujocoPlant final : public Plant {
   double time() const override { return data_->time; }
   Vector4 state() const override { return pose().state(); }
   Vector2 fins() const override;
+  // The command slew-limited over the whole period (what the servos'
+  // references reach, step by step, by the period's end).
+  Vector2 applied_input() const override { return applied_; }
   Vector2 wave_load() const override;
   std::string failure() const override { return failure_; }
-
-  // Called after every mj_step (e.g. to record the trajectory).
-  void set_step_callback(std::function<void(const mjModel*, const mjData*)> cb) {
-    step_callback_ = std::move(cb);
+  std::span<const double> configuration() const override {
+    return {data_->qpos, static_cast<size_t>(model_->nq)};
   }
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
@@ -100,9 +114,9 @@ class MujocoPlant final : public Plant {
   DataPtr data_;
   std::unique_ptr<Hydrodynamics> hydro_;
   std::unique_ptr<PassiveRegistration> registration_;
-  std::function<void(const mjModel*, const mjData*)> step_callback_;
   double speed_;
   Vector2 servo_ref_ = Vector2::Zero();  // slew-limited servo references
+  Vector2 applied_ = Vector2::Zero();    // the period's slew-limited command
   double thrust_ff_ = 0, thrust_integral_ = 0, thrust_ = 0;
   std::string failure_;
 };

@@ -13,7 +13,7 @@ namespace {
 
 struct Registry {
   std::shared_mutex mutex;
-  std::unordered_map<const mjModel*, Hydrodynamics*> by_model;
+  std::unordered_map<const mjData*, Hydrodynamics*> by_data;
   mjfGeneric previous = nullptr;
 };
 
@@ -27,8 +27,8 @@ void dispatch(const mjModel* m, mjData* d) {
   Hydrodynamics* hydro = nullptr;
   {
     std::shared_lock lock(r.mutex);
-    const auto it = r.by_model.find(m);
-    if (it != r.by_model.end()) hydro = it->second;
+    const auto it = r.by_data.find(d);
+    if (it != r.by_data.end()) hydro = it->second;
   }
   if (hydro) {
     hydro->apply(m, d);
@@ -53,24 +53,26 @@ void quiet_warning(const char* msg) {
 
 }  // namespace
 
-PassiveRegistration::PassiveRegistration(const mjModel* m, Hydrodynamics* hydro) : model_(m) {
+PassiveRegistration::PassiveRegistration(const mjData* d, Hydrodynamics* hydro) : data_(d) {
   install_dispatcher();
   Registry& r = registry();
   std::unique_lock lock(r.mutex);
-  r.by_model[m] = hydro;
+  r.by_data[d] = hydro;
 }
 
 PassiveRegistration::~PassiveRegistration() {
   Registry& r = registry();
   std::unique_lock lock(r.mutex);
-  r.by_model.erase(model_);
+  r.by_data.erase(data_);
 }
 
 int registered_passive_models() {
   Registry& r = registry();
   std::shared_lock lock(r.mutex);
-  return static_cast<int>(r.by_model.size());
+  return static_cast<int>(r.by_data.size());
 }
+
+bool passive_dispatcher_installed() { return mjcb_passive == dispatch; }
 
 void install_quiet_mujoco_warnings() {
   static std::once_flag once;

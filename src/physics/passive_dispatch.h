@@ -1,11 +1,10 @@
 // MuJoCo 2.2's mjcb_passive is one global function pointer for the whole
 // process. This installs a single dispatcher that finds the hydrodynamics
-// of the model being stepped in a registry keyed by the mjModel pointer
-// (guarded by a shared mutex), so that several simulations, each with its
-// own mjModel and mjData, run on several threads at once.
-//
-// One registered model must be stepped with one mjData at a time (the
-// hydrodynamics keep the wave-sample window of that simulation).
+// of the simulation being stepped in a registry keyed by its mjData
+// (guarded by a shared mutex), so that several simulations run on several
+// threads at once, with their own models or several mjData of one model
+// (each mjData has its own hydrodynamics: they keep the wave-sample
+// window of their simulation).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -14,22 +13,25 @@ namespace auvdive::physics {
 
 class Hydrodynamics;
 
-// Registers `hydro` for model `m` while alive; installs the dispatcher on
-// first use. A callback that was installed before is still called for
-// models that are not registered.
+// Registers `hydro` for the simulation `d` while alive; installs the
+// dispatcher on first use. A callback that was installed before is still
+// called for simulations that are not registered.
 class PassiveRegistration {
  public:
-  PassiveRegistration(const mjModel* m, Hydrodynamics* hydro);
+  PassiveRegistration(const mjData* d, Hydrodynamics* hydro);
   ~PassiveRegistration();
   PassiveRegistration(const PassiveRegistration&) = delete;
   PassiveRegistration& operator=(const PassiveRegistration&) = delete;
 
  private:
-  const mjModel* model_;
+  const mjData* data_;
 };
 
-// The number of models registered now (for tests).
+// The number of simulations registered now (for tests).
 int registered_passive_models();
+// Whether mjcb_passive is still the dispatcher (something else in the
+// process may have replaced it, and the hydrodynamics would be skipped).
+bool passive_dispatcher_installed();
 
 // MuJoCo prints warnings (bad qacc, ...) through mju_user_warning; after
 // this call they go to a per-thread buffer instead of stdout.

@@ -1,21 +1,8 @@
 #include "src/plant/paper_plant.h"
 
-#include <algorithm>
 #include <sstream>
 
 namespace auvdive {
-
-Vector2 slew_and_saturate(const Vector2& fins, const Vector2& cmd, const ActuatorLimits& lim,
-                          double dt) {
-  const Vector2 limit = lim.deflection_limit();
-  const double max_step = lim.rate_limit * dt;
-  Vector2 out;
-  for (int i = 0; i < 2; ++i) {
-    const double step = std::clamp(cmd[i] - fins[i], -max_step, max_step);
-    out[i] = std::clamp(fins[i] + step, -limit[i], limit[i]);
-  }
-  return out;
-}
 
 PaperModelPlant::PaperModelPlant(PaperPlantConfig config) : cfg_(std::move(config)) {
   const double Ts = cfg_.model.Ts;
@@ -50,6 +37,7 @@ bool PaperModelPlant::advance(const Vector2& u_cmd, double period) {
     return false;
   }
   load_ = cfg_.wave_load ? cfg_.wave_load(t_, x_) : Vector2::Zero();
+  if (substep_hook_) substep_hook_(*this);
   return true;
 }
 

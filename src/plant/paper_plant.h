@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "controllers/interfaces.h"
+#include "src/plant/actuator.h"
 #include "src/plant/plant.h"
 
 namespace auvdive {
@@ -42,6 +43,8 @@ class PaperModelPlant final : public Plant {
   double time() const override { return t_; }
   Vector4 state() const override { return x_; }
   Vector2 fins() const override { return fins_; }
+  // The Euler model's elevators are the slew-limited command itself.
+  Vector2 applied_input() const override { return fins_; }
   Vector2 wave_load() const override { return load_; }
   std::string failure() const override { return failure_; }
   // The disturbance matrix the chosen mapping uses.
@@ -56,10 +59,5 @@ class PaperModelPlant final : public Plant {
   Vector2 load_ = Vector2::Zero();
   std::string failure_;
 };
-
-// Moves the elevators from `fins` toward `cmd` by at most rate_limit * dt,
-// inside the deflection limits. Shared by every plant's servo model.
-Vector2 slew_and_saturate(const Vector2& fins, const Vector2& cmd, const ActuatorLimits& lim,
-                          double dt);
 
 }  // namespace auvdive

@@ -12,6 +12,7 @@
 #include "src/render/frame_renderer.h"
 #include "src/render/png_writer.h"
 #include "src/render/render_run.h"
+#include "controllers/dive_model/units.h"
 #include "src/render/video_encoder.h"
 #include "src/sim/progress.h"
 
@@ -35,14 +36,15 @@ void normalize_quaternions(const mjModel* m, double* qpos) {
 }
 
 std::string sea_label(const ScenarioWaves& w) {
-  if (w.spectrum == "none") return "calm";
-  const char* name = w.spectrum == "jonswap" ? "JONSWAP" : "PM";
-  const char* period = w.period_convention == "mean"            ? "T1"
-                       : w.period_convention == "zero-crossing" ? "Tz"
-                                                                : "T0";
+  const ocean::SeaSpec& sea = w.sea;
+  if (sea.spectrum == ocean::SpectrumType::kNone) return "calm";
+  const char* name = sea.spectrum == ocean::SpectrumType::kJonswap ? "JONSWAP" : "PM";
+  const char* period = sea.convention == ocean::PeriodConvention::kMean           ? "T1"
+                       : sea.convention == ocean::PeriodConvention::kZeroCrossing ? "Tz"
+                                                                                  : "T0";
   char buf[160];
-  std::snprintf(buf, sizeof(buf), "%s Hs %.2f m %s %.1f s, %.0f deg", name, w.significant_height,
-                period, w.peak_period, w.encounter_angle * 180.0 / M_PI);
+  std::snprintf(buf, sizeof(buf), "%s Hs %.2f m %s %.1f s, %.0f deg", name, sea.significant_height,
+                period, sea.period, sea.heading * kRadToDeg);
   return buf;
 }
 
@@ -103,7 +105,8 @@ FrameSchedule schedule_frames(const Trajectory& tr, const mjModel* m, double fps
 }
 
 HudLabels hud_labels(const Scenario& s) {
-  return HudLabels{s.controller.type, s.observer.type, sea_label(s.waves)};
+  return HudLabels{choice_name("controller.type", s.controller.type),
+                   choice_name("observer.type", s.observer.type), sea_label(s.waves)};
 }
 
 RenderReport render_trajectory(const Scenario& s, const Trajectory& tr,
@@ -119,7 +122,8 @@ RenderReport render_trajectory(const Scenario& s, const Trajectory& tr,
   FrameStyle style;
   style.width = rep.width;
   style.height = rep.height;
-  const std::string camera = opt.camera.empty() ? s.render.camera : opt.camera;
+  const std::string camera =
+      opt.camera.empty() ? choice_name("render.camera", s.render.camera) : opt.camera;
   if (!parse_camera_view(camera, &style.camera)) {
     throw std::invalid_argument("render: unknown camera '" + camera +
                                 "' (expected side, chase, below or above)");

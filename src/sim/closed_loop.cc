@@ -4,17 +4,19 @@
 #include <cmath>
 #include <exception>
 #include <sstream>
+#include <stdexcept>
 
+#include "controllers/baseline/pid.h"
+#include "controllers/mpc/npc.h"
+#include "controllers/mpc/pc_nmol.h"
+#include "controllers/observer/observer_factory.h"
+#include "src/physics/mujoco_plant.h"
 #include "src/plant/paper_plant.h"
 
 namespace auvdive {
-
-ReferenceFn make_reference(const Scenario& s) {
-  const Scenario copy = s;
-  return [copy](double t) { return Vector2(copy.depth_ref(t), copy.reference.pitch); };
-}
-
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 std::string at_time(const std::string& what, double t) {
   std::ostringstream os;
@@ -22,100 +24,174 @@ std::string at_time(const std::string& what, double t) {
   return os.str();
 }
 
+// Full state feedback: the `truth` observer is fed by the plant.
+class PlantStateObserver final : public Observer {
+ public:
+  explicit PlantStateObserver(const Plant& plant) : plant_(plant) {}
+  std::string name() const override { return "truth"; }
+  void reset(const Vector4&) override {}
+  Vector4 estimate(const Vector2&) override { return plant_.state(); }
+  void propagate(const Vector2&) override {}
+
+ private:
+  const Plant& plant_;
+};
+
+std::unique_ptr<Plant> make_plant(const RunModel& m) {
+  if (m.plant == PlantType::kPaper) return std::make_unique<PaperModelPlant>(m.paper_plant);
+  try {
+    return std::make_unique<physics::MujocoPlant>(m.mujoco_plant);
+  } catch (const std::invalid_argument& e) {
+    // an MJCF that does not load is bad input, like a scenario error
+    throw ScenarioError(m.scenario.source + ": plant.model: " + e.what());
+  }
+}
+
+std::unique_ptr<Observer> make_loop_observer(const ObserverConfig& c, const Plant& plant) {
+  if (c.type == ObserverType::kTruth) return std::make_unique<PlantStateObserver>(plant);
+  return make_observer(c);
+}
+
+std::unique_ptr<Controller> make_controller(const RunModel& m) {
+  switch (m.controller) {
+    case ControllerType::kPid:
+      return std::make_unique<PidController>(m.pid);
+    case ControllerType::kPcNmol:
+      return std::make_unique<PcNmolController>(m.pc_nmol);
+    case ControllerType::kNpc:
+      return std::make_unique<NpcController>(m.npc);
+  }
+  throw std::logic_error("unknown controller type");
+}
+
 }  // namespace
 
-LoopResult run_closed_loop(const Scenario& s, LoopParts& parts, const LoopHooks& hooks) {
-  using Clock = std::chrono::steady_clock;
-  const auto wall_start = Clock::now();
-  LoopResult result;
-
-  const double Ts = s.controller.period;
-  const long steps = std::lround(s.duration / Ts);
-  ActuatorLimits limits;
-  limits.bow_limit = s.constraints.bow_limit;
-  limits.stern_limit = s.constraints.stern_limit;
-  limits.rate_limit = s.constraints.fin_rate_limit;
-
-  const Vector4 x0(s.initial.heave_vel, s.initial.pitch_rate, s.initial.depth, s.initial.pitch);
-  const Vector4 x_hat0(s.observer.heave_vel, s.observer.pitch_rate, s.observer.depth,
-                       s.observer.pitch);
-  Sensors sensors(s.sensors.depth_noise_std, s.sensors.pitch_noise_std, s.sensors.delay_steps,
-                  static_cast<std::uint64_t>(s.seed));
-  const ReferenceFn reference = make_reference(s);
-
-  parts.plant->reset(x0);
-  parts.observer->reset(x_hat0);
-  if (parts.compare_observer) parts.compare_observer->reset(x_hat0);
-  parts.controller->reset();
-
-  auto stop = [&](const std::string& why) {
-    result.ok = false;
-    result.status = why;
-  };
-
-  Vector2 u_prev = Vector2::Zero();  // applied over the previous period
-  result.rows.reserve(static_cast<size_t>(steps) + 1);
-  for (long k = 0; k <= steps; ++k) {
-    LogRow row;
-    row.t = k * Ts;
-    row.x = parts.plant->state();
-    row.fins = parts.plant->fins();
-    row.wave = parts.plant->wave_load();
-    row.ref = reference(row.t);
-
-    // measure, estimate, decide
-    row.y = sensors.measure(row.x);
-    const ObserverSample sample{row.y, row.x};
-    row.x_hat = parts.observer->estimate(sample);
-    if (parts.compare_observer) row.x_cmp = parts.compare_observer->estimate(sample);
-
-    ControlOutput out;
-    bool finite = row.x_hat.allFinite();
-    if (finite) {
-      ControlInput in{row.t, row.x_hat, u_prev, &reference};
-      const auto t0 = Clock::now();
-      try {
-        out = parts.controller->step(in);
-      } catch (const std::exception& e) {
-        row.solve_time_us = 0;
-        result.rows.push_back(row);
-        if (hooks.on_row) hooks.on_row(row);
-        stop(at_time(std::string("controller failed: ") + e.what(), row.t));
-        break;
-      }
-      row.solve_time_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-    }
-    row.u_cmd = out.u;
-    row.status = out.status;
-    row.iterations = out.iterations;
-    row.max_violation = out.max_violation;
-    result.rows.push_back(row);
-    if (hooks.on_row) hooks.on_row(row);
-
-    if (!finite) {
-      stop(at_time("the observer's estimate is not finite", row.t));
-      break;
-    }
-    if (!out.u.allFinite()) {
-      stop(at_time("the controller returned a non-finite elevator command", row.t));
-      break;
-    }
-    if (k == steps) break;
-
-    // the input the elevators will follow over [k, k+1) (servo model), fed
-    // to the observers and remembered for the controller's rate limits
-    const Vector2 u_applied = slew_and_saturate(u_prev, out.u, limits, Ts);
-    parts.observer->propagate(u_applied);
-    if (parts.compare_observer) parts.compare_observer->propagate(u_applied);
-    u_prev = u_applied;
-
-    if (!parts.plant->advance(out.u, Ts)) {
-      const std::string why = parts.plant->failure();
-      stop(why.empty() ? at_time("the plant failed", row.t + Ts) : why);
-      break;
-    }
-    if (hooks.on_progress) hooks.on_progress(row.t + Ts);
+ClosedLoop::ClosedLoop(const RunModel& model)
+    : model_(model),
+      plant_(make_plant(model)),
+      observer_(make_loop_observer(model.observer, *plant_)),
+      controller_(make_controller(model)) {
+  if (model.compare_observer) {
+    compare_observer_ = make_loop_observer(*model.compare_observer, *plant_);
   }
+}
+
+ClosedLoop::~ClosedLoop() = default;
+
+void ClosedLoop::reset() { reset(static_cast<std::uint64_t>(model_.scenario.seed)); }
+
+void ClosedLoop::reset(std::uint64_t seed) {
+  sensors_ = std::make_unique<Sensors>(model_.sensors, seed);
+  plant_->reset(model_.x0);
+  observer_->reset(model_.observer.initial_estimate);
+  if (compare_observer_) compare_observer_->reset(model_.observer.initial_estimate);
+  controller_->reset();
+  k_ = 0;
+  running_ = true;
+  status_ = "ok";
+  rows_.clear();
+  rows_.reserve(static_cast<size_t>(model_.steps) + 1);
+  measure_and_estimate();
+}
+
+void ClosedLoop::measure_and_estimate() {
+  LogRow& row = current_;
+  row = LogRow{};
+  row.t = k_ * model_.period;
+  row.x = plant_->state();
+  row.fins = plant_->fins();
+  row.u_applied = plant_->applied_input();
+  row.wave = plant_->wave_load();
+  row.ref = model_.reference(row.t);
+  row.y = sensors_->measure(row.x);
+  row.x_hat = observer_->estimate(row.y);
+  if (compare_observer_) row.x_cmp = compare_observer_->estimate(row.y);
+}
+
+void ClosedLoop::stop(const std::string& why) {
+  running_ = false;
+  status_ = why;
+}
+
+bool ClosedLoop::step() {
+  if (!running_) return false;
+  if (!current_.x_hat.allFinite()) {
+    rows_.push_back(current_);
+    stop(at_time("the observer's estimate is not finite", current_.t));
+    return false;
+  }
+  const ControlInput in{current_.t, current_.x_hat, current_.u_applied, &model_.reference};
+  ControlOutput out;
+  const auto t0 = Clock::now();
+  try {
+    out = controller_->step(in);
+  } catch (const std::exception& e) {
+    rows_.push_back(current_);
+    stop(at_time(std::string("controller failed: ") + e.what(), current_.t));
+    return false;
+  }
+  current_.solve_time_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+  return decide_and_apply(out);
+}
+
+bool ClosedLoop::step(const Vector2& u_cmd) {
+  if (!running_) return false;
+  ControlOutput out;
+  out.u = u_cmd;
+  out.status = SolveStatus::kExternal;
+  return decide_and_apply(out);
+}
+
+bool ClosedLoop::decide_and_apply(const ControlOutput& out) {
+  LogRow& row = current_;
+  row.u_cmd = out.u;
+  row.status = out.status;
+  row.iterations = out.iterations;
+  row.max_violation = out.max_violation;
+  rows_.push_back(row);
+  if (!out.u.allFinite()) {
+    stop(at_time("the controller returned a non-finite elevator command", row.t));
+    return false;
+  }
+  if (k_ == model_.steps) {
+    running_ = false;
+    return false;
+  }
+  // the plant's servos follow the command; the observers are told what
+  // they applied
+  if (!plant_->advance(out.u, model_.period)) {
+    const std::string why = plant_->failure();
+    stop(why.empty() ? at_time("the plant failed", row.t + model_.period) : why);
+    return false;
+  }
+  const Vector2 applied = plant_->applied_input();
+  observer_->propagate(applied);
+  if (compare_observer_) compare_observer_->propagate(applied);
+  ++k_;
+  measure_and_estimate();
+  return true;
+}
+
+LoopResult run_closed_loop(const RunModel& model, const LoopHooks& hooks) {
+  ClosedLoop loop(model);
+  if (hooks.on_start) hooks.on_start(loop);
+  const auto wall_start = Clock::now();  // the loop, not building its parts
+  loop.reset();
+  size_t emitted = 0;
+  auto emit = [&] {
+    for (; emitted < loop.rows().size(); ++emitted) {
+      if (hooks.on_row) hooks.on_row(loop.rows()[emitted]);
+    }
+  };
+  while (loop.step()) {
+    emit();
+    if (hooks.on_progress) hooks.on_progress(loop.current().t);
+  }
+  emit();
+  LoopResult result;
+  result.ok = loop.ok();
+  result.status = loop.status();
+  result.rows = loop.take_rows();
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return result;
 }

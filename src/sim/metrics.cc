@@ -41,8 +41,10 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
     m.depth_rmse_settled = nan;
     return m;
   }
-  const double Ts = s.controller.period;
-  const auto& c = s.constraints;
+  m.simulated_time = rows.back().t;
+  const double Ts = s.controller.period();
+  const ActuatorLimits& a = s.constraints.actuator;
+  const OutputLimits& c = s.constraints.outputs;
   // Tolerances of the elevator checks, relative to the limit. On the
   // MuJoCo plant the sampled angle is a servo's, whose inertia couples to
   // the hull's pitch acceleration and moves it off its slew-limited and
@@ -96,8 +98,8 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
   double ss_bow_rate = 0, ss_stern_rate = 0;
   for (size_t k = 0; k < rows.size(); ++k) {
     const LogRow& r = rows[k];
-    bool fins_bad = std::abs(r.fins[kBow]) > c.bow_limit * (1 + fin_tol) + 1e-9 ||
-                    std::abs(r.fins[kStern]) > c.stern_limit * (1 + fin_tol) + 1e-9;
+    bool fins_bad = std::abs(r.fins[kBow]) > a.bow_limit * (1 + fin_tol) + 1e-9 ||
+                    std::abs(r.fins[kStern]) > a.stern_limit * (1 + fin_tol) + 1e-9;
     bool rate_bad = false;
     if (k > 0) {
       const Vector2 rate = (r.fins - rows[k - 1].fins) / Ts;
@@ -107,7 +109,7 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
       m.stern_travel += std::abs(r.fins[kStern] - rows[k - 1].fins[kStern]);
       ss_bow_rate += rate[kBow] * rate[kBow];
       ss_stern_rate += rate[kStern] * rate[kStern];
-      rate_bad = rate.cwiseAbs().maxCoeff() > c.fin_rate_limit * (1 + rate_tol) + 1e-9;
+      rate_bad = rate.cwiseAbs().maxCoeff() > a.rate_limit * (1 + rate_tol) + 1e-9;
     }
     const bool pitch_bad = std::abs(r.x[kPitch]) > c.pitch_limit;
     const bool depth_bad = r.x[kDepth] < c.depth_min || r.x[kDepth] > c.depth_max;
@@ -144,7 +146,8 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
     Z.push_back(r.wave[0]);
     M.push_back(r.wave[1]);
     ++m.status_counts[solve_status_name(r.status)];
-    if (r.status != SolveStatus::kOptimal && r.status != SolveStatus::kUnconstrained) {
+    if (r.status != SolveStatus::kOptimal && r.status != SolveStatus::kUnconstrained &&
+        r.status != SolveStatus::kExternal) {
       ++m.non_optimal_solves;
     }
   }
@@ -153,6 +156,102 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
   m.wave_heave_force_std = stddev(Z);
   m.wave_pitch_moment_std = stddev(M);
   return m;
+}
+
+void set_wall_time(Metrics* m, double wall_time_s) {
+  m->wall_time_s = wall_time_s;
+  m->realtime_factor = wall_time_s > 0 ? m->simulated_time / wall_time_s
+                                       : std::numeric_limits<double>::quiet_NaN();
+}
+
+const std::vector<MetricInfo>& metric_table() {
+  using M = Metrics;
+  static const std::vector<MetricInfo> table = {
+      {"depth_iae", "m s", true, true, "max_depth_iae", "sum of abs(z - z_ref) Ts over the run",
+       &M::depth_iae},
+      {"depth_rmse", "m", true, true, "max_depth_rmse", "RMS of z - z_ref over the run",
+       &M::depth_rmse},
+      {"depth_rmse_settled", "m", true, true, "max_depth_rmse_settled",
+       "RMS of z - z_ref over t >= `metrics.steady_start` (40 s by default)",
+       &M::depth_rmse_settled},
+      {"pitch_rmse", "rad", true, true, "max_pitch_rmse_deg",
+       "RMS of theta - theta_ref over the run", &M::pitch_rmse},
+      {"settling_time", "s", true, true, "max_settling_time",
+       "the first time after which abs(z - z_ref) stays within `metrics.settling_band` (5 cm) "
+       "to the end; `null` if it never does",
+       &M::settling_time},
+      {"depth_overshoot", "m", true, true, "max_depth_overshoot",
+       "the largest excursion past the final depth reference in the direction of the step",
+       &M::depth_overshoot},
+      {"max_abs_pitch", "rad", true, true, "max_abs_pitch_deg", "largest abs(pitch)",
+       &M::max_abs_pitch},
+      {"max_abs_bow", "rad", true, true, "max_abs_bow_deg",
+       "largest abs(bow elevator angle), the angle applied", &M::max_abs_bow},
+      {"max_abs_stern", "rad", true, true, "max_abs_stern_deg",
+       "largest abs(stern elevator angle), the angle applied", &M::max_abs_stern},
+      {"max_abs_bow_rate", "rad/s", true, true, "max_abs_bow_rate_deg_s",
+       "largest bow elevator rate, by differences over a control period", &M::max_abs_bow_rate},
+      {"max_abs_stern_rate", "rad/s", true, true, "max_abs_stern_rate_deg_s",
+       "largest stern elevator rate, by differences over a control period",
+       &M::max_abs_stern_rate},
+      {"bow_travel", "rad", true, true, "", "total bow elevator travel", &M::bow_travel},
+      {"stern_travel", "rad", true, true, "", "total stern elevator travel", &M::stern_travel},
+      {"bow_rate_rms", "rad/s", true, true, "", "RMS bow elevator rate", &M::bow_rate_rms},
+      {"stern_rate_rms", "rad/s", true, true, "", "RMS stern elevator rate", &M::stern_rate_rms},
+      {"constraint_violations", "", true, true, "max_constraint_violations",
+       "control periods in which any constraint is broken: an elevator beyond its limit, a rate "
+       "beyond the rate limit (angles and rates by more than 0.1 % of their limits: the MuJoCo "
+       "elevators are servos whose inertia couples to the hull's pitch acceleration), abs(pitch) "
+       "beyond the pitch limit, depth outside (depth_min, depth_max); the start on the surface "
+       "bound is not counted",
+       nullptr, &M::constraint_violations},
+      {"violations.fins", "", true, false, "max_fin_violations",
+       "control periods with an elevator beyond its limit", nullptr, &M::violations_fins},
+      {"violations.rate", "", true, false, "max_rate_violations",
+       "control periods with an elevator rate beyond the rate limit", nullptr,
+       &M::violations_rate},
+      {"violations.pitch", "", true, false, "max_pitch_violations",
+       "control periods with abs(pitch) beyond the pitch limit", nullptr, &M::violations_pitch},
+      {"violations.depth", "", true, false, "max_depth_violations",
+       "control periods with the depth outside (depth_min, depth_max)", nullptr,
+       &M::violations_depth},
+      {"non_optimal_solves", "", true, true, "max_non_optimal_solves",
+       "samples whose solver status is not `optimal`, `unconstrained` or `external` "
+       "(`qp_status_counts` counts each status)",
+       nullptr, &M::non_optimal_solves},
+      {"observer_rmse_heave_vel", "m/s", true, true, "max_observer_rmse_heave_vel",
+       "RMS heave velocity estimation error (0 for the `truth` observer)",
+       &M::observer_rmse_heave_vel},
+      {"observer_rmse_pitch_rate", "rad/s", true, true, "max_observer_rmse_pitch_rate",
+       "RMS pitch rate estimation error (0 for the `truth` observer)",
+       &M::observer_rmse_pitch_rate},
+      {"wave_heave_force_std", "N", true, true, "", "standard deviation of the wave heave force",
+       &M::wave_heave_force_std},
+      {"wave_pitch_moment_std", "N m", true, true, "",
+       "standard deviation of the wave pitch moment", &M::wave_pitch_moment_std},
+      {"simulated_time", "s", true, true, "", "time of the last sample", &M::simulated_time},
+      {"solve_time_us_median", "us", false, false, "",
+       "median wall-clock time of the controller step", &M::solve_time_us_median},
+      {"solve_time_us_p99", "us", false, false, "",
+       "99th percentile wall-clock time of the controller step", &M::solve_time_us_p99},
+      {"wall_time_s", "s", false, false, "", "wall-clock time of the loop", &M::wall_time_s},
+      {"realtime_factor", "", false, false, "", "simulated time over wall-clock time",
+       &M::realtime_factor},
+  };
+  return table;
+}
+
+double metric_value(const MetricInfo& info, const Metrics& m) {
+  return info.real ? m.*info.real : static_cast<double>(m.*info.count);
+}
+
+std::string metrics_markdown_table() {
+  std::string out = "| key | unit | definition |\n|---|---|---|\n";
+  for (const MetricInfo& info : metric_table()) {
+    out += std::string("| `") + info.key + "` | " + (info.unit[0] ? info.unit : "count") + " | " +
+           info.definition + (info.reproducible ? "" : " (not reproducible: wall clock)") + " |\n";
+  }
+  return out;
 }
 
 }  // namespace auvdive

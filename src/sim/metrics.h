@@ -1,21 +1,7 @@
-// The figures of merit of one run, computed from its log rows. Definitions
-// (also in README.md, "Metrics"):
-//
-//   depth_iae            sum |z - z_ref| Ts over the run                  [m s]
-//   settling_time        first time after which |z - z_ref| stays within the
-//                        settling band to the end (NaN if it never does)  [s]
-//   depth_rmse_settled   RMS of z - z_ref over t >= metrics.steady_start  [m]
-//   depth_overshoot      largest excursion past the final reference, in the
-//                        direction of the step (0 if none)               [m]
-//   max_abs_*            largest magnitudes of pitch, actual elevator angles
-//                        and their rates (finite differences over Ts)
-//   constraint_violations  samples where any constraint is broken: |bow|,
-//                        |stern| over their limits, an elevator rate over the
-//                        rate limit, |pitch| over the pitch limit, depth
-//                        outside (depth_min, depth_max)
-//   observer_rmse_*      RMS of the estimation error of heave velocity and
-//                        pitch rate (0 for the truth observer)
-//   solve_time_us_*      median and 99th percentile of controller.step
+// The figures of merit of one run, computed from its log rows. Their
+// names, units and definitions are in one table, metric_table(), which
+// drives summary.json, a sweep's runs.jsonl and summary.csv, the sweep pass
+// criteria, and README.md's Metrics table (a test keeps README in step).
 #pragma once
 
 #include <map>
@@ -27,6 +13,7 @@
 namespace auvdive {
 
 struct Metrics {
+  double simulated_time = 0;  // [s]
   double depth_iae = 0;
   double depth_rmse = 0;
   double depth_rmse_settled = 0;
@@ -57,9 +44,33 @@ struct Metrics {
   std::map<std::string, int> status_counts;
   double wave_heave_force_std = 0;
   double wave_pitch_moment_std = 0;
+  double wall_time_s = 0;      // set by set_wall_time
+  double realtime_factor = 0;  // simulated over wall time
 };
 
 Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows);
+// Sets wall_time_s and realtime_factor.
+void set_wall_time(Metrics* m, double wall_time_s);
+
+// One metric: its summary.json key ("violations.fins" nests), SI unit (""
+// for a count), whether the same scenario and seed give the same value on
+// any machine (false: wall clock), whether it is a column of a sweep's
+// summary.csv, its sweep pass criterion ("" for none; _deg criteria take
+// degrees), what it is, and where it lives in Metrics.
+struct MetricInfo {
+  const char* key;
+  const char* unit;
+  bool reproducible;
+  bool csv;
+  const char* criterion;
+  const char* definition;
+  double Metrics::*real = nullptr;
+  int Metrics::*count = nullptr;
+};
+const std::vector<MetricInfo>& metric_table();
+double metric_value(const MetricInfo& info, const Metrics& m);
+// README.md's Metrics table, one row per metric.
+std::string metrics_markdown_table();
 
 // The q-th quantile (0..1) of values by linear interpolation; NaN if empty.
 double quantile(std::vector<double> values, double q);

@@ -4,30 +4,8 @@
 
 namespace auvdive {
 
-ocean::SeaSpec sea_spec_from(const Scenario& s) {
-  const ScenarioWaves& w = s.waves;
-  ocean::SeaSpec spec;
-  if (!ocean::parse_spectrum(w.spectrum, &spec.spectrum)) {
-    throw ScenarioError(s.source + ": waves.spectrum: unknown spectrum '" + w.spectrum +
-                        "'; expected none, pierson-moskowitz or jonswap");
-  }
-  if (!ocean::parse_period_convention(w.period_convention, &spec.convention)) {
-    throw ScenarioError(s.source + ": waves.period_convention: unknown convention '" +
-                        w.period_convention + "'; expected peak, mean or zero-crossing");
-  }
-  spec.significant_height = w.significant_height;
-  spec.period = w.peak_period;
-  spec.jonswap_gamma = w.jonswap_gamma;
-  spec.heading = w.encounter_angle;
-  spec.components = w.components;
-  spec.omega_min = w.omega_min;
-  spec.omega_max = w.omega_max;
-  spec.seed = static_cast<std::uint64_t>(w.seed);
-  return spec;
-}
-
 std::shared_ptr<const ocean::WaveField> make_wave_field(const Scenario& s) {
-  const ocean::SeaSpec spec = sea_spec_from(s);
+  const ocean::SeaSpec& spec = s.waves.sea;
   if (spec.spectrum == ocean::SpectrumType::kNone) return ocean::WaveField::calm();
   try {
     return std::make_shared<const ocean::WaveField>(spec);

@@ -13,13 +13,7 @@
 
 namespace auvdive {
 
-// The SeaSpec of s.waves: spectrum, Hs, the period and its convention,
-// JONSWAP's gamma, the encounter angle as the heading (0 = following sea),
-// the components and band, and waves.seed. Throws ScenarioError on a name
-// the ocean module does not know.
-ocean::SeaSpec sea_spec_from(const Scenario& s);
-
-// The scenario's sea; WaveField::calm() if waves.spectrum is none.
+// The scenario's sea (s.waves.sea); WaveField::calm() if waves.spectrum is none.
 // Throws ScenarioError on a spec the ocean module rejects.
 std::shared_ptr<const ocean::WaveField> make_wave_field(const Scenario& s);
 

@@ -6,9 +6,7 @@
 #include <fstream>
 
 #include "controllers/dive_model/units.h"
-#include "src/physics/mujoco_plant.h"
 #include "src/report/plot.h"
-#include "src/sim/components.h"
 #include "src/sim/ocean_setup.h"
 #include "src/sim/progress.h"
 #include "src/sim/trajectory.h"
@@ -37,59 +35,44 @@ std::string log_csv_row(const LogRow& r) {
   return buf;
 }
 
+namespace {
+
+using nlohmann::json;
+
+// NaN has no JSON form: write null
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+// j[key] for a dotted key ("violations.fins" nests).
+json& at_path(json& j, const std::string& key) {
+  const auto dot = key.find('.');
+  return dot == std::string::npos ? j[key] : at_path(j[key.substr(0, dot)], key.substr(dot + 1));
+}
+
+std::string observer_name(ObserverType t) { return choice_name("observer.type", t); }
+
+}  // namespace
+
 nlohmann::json make_summary(const Scenario& s, const LoopResult& loop, const Metrics& m) {
-  using nlohmann::json;
-  // NaN has no JSON form: write null
-  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-  const double simulated = loop.rows.empty() ? 0.0 : loop.rows.back().t;
   json j;
   j["status"] = loop.status;
   j["scenario"] = s.name;
-  j["plant"] = s.plant.type;
-  j["controller"] = s.controller.type;
-  j["observer"] = s.observer.type;
+  j["plant"] = choice_name("plant.type", s.plant.type);
+  j["controller"] = choice_name("controller.type", s.controller.type);
+  j["observer"] = observer_name(s.observer.type);
   j["seed"] = s.seed;
   j["duration"] = s.duration;
-  j["simulated_time"] = simulated;
-  j["depth_iae"] = num(m.depth_iae);
-  j["depth_rmse"] = num(m.depth_rmse);
-  j["depth_rmse_settled"] = num(m.depth_rmse_settled);
-  j["pitch_rmse"] = num(m.pitch_rmse);
-  j["settling_time"] = num(m.settling_time);
-  j["depth_overshoot"] = num(m.depth_overshoot);
-  j["max_abs_pitch"] = num(m.max_abs_pitch);
-  j["max_abs_bow"] = num(m.max_abs_bow);
-  j["max_abs_stern"] = num(m.max_abs_stern);
-  j["max_abs_bow_rate"] = num(m.max_abs_bow_rate);
-  j["max_abs_stern_rate"] = num(m.max_abs_stern_rate);
-  j["bow_travel"] = num(m.bow_travel);
-  j["stern_travel"] = num(m.stern_travel);
-  j["bow_rate_rms"] = num(m.bow_rate_rms);
-  j["stern_rate_rms"] = num(m.stern_rate_rms);
-  j["constraint_violations"] = m.constraint_violations;
-  j["violations"] = {{"fins", m.violations_fins},
-                     {"rate", m.violations_rate},
-                     {"pitch", m.violations_pitch},
-                     {"depth", m.violations_depth}};
-  j["observer_rmse_heave_vel"] = num(m.observer_rmse_heave_vel);
-  j["observer_rmse_pitch_rate"] = num(m.observer_rmse_pitch_rate);
-  if (s.observer.compare) {
-    const std::string other = s.observer.type == "foso" ? "roso" : "foso";
-    j["observers"] = {{s.observer.type,
-                       {{"rmse_heave_vel", num(m.observer_rmse_heave_vel)},
-                        {"rmse_pitch_rate", num(m.observer_rmse_pitch_rate)}}},
-                      {other,
-                       {{"rmse_heave_vel", num(m.compare_rmse_heave_vel)},
-                        {"rmse_pitch_rate", num(m.compare_rmse_pitch_rate)}}}};
+  for (const MetricInfo& info : metric_table()) {
+    at_path(j, info.key) = info.real ? number(m.*info.real) : json(m.*info.count);
   }
-  j["solve_time_us_median"] = num(m.solve_time_us_median);
-  j["solve_time_us_p99"] = num(m.solve_time_us_p99);
-  j["non_optimal_solves"] = m.non_optimal_solves;
+  if (s.observer.compare) {
+    j["observers"] = {{observer_name(s.observer.type),
+                       {{"rmse_heave_vel", number(m.observer_rmse_heave_vel)},
+                        {"rmse_pitch_rate", number(m.observer_rmse_pitch_rate)}}},
+                      {observer_name(compared_observer(s.observer.type)),
+                       {{"rmse_heave_vel", number(m.compare_rmse_heave_vel)},
+                        {"rmse_pitch_rate", number(m.compare_rmse_pitch_rate)}}}};
+  }
   j["qp_status_counts"] = m.status_counts;
-  j["wave_heave_force_std"] = num(m.wave_heave_force_std);
-  j["wave_pitch_moment_std"] = num(m.wave_pitch_moment_std);
-  j["wall_time_s"] = loop.wall_time_s;
-  j["realtime_factor"] = num(loop.wall_time_s > 0 ? simulated / loop.wall_time_s : NAN);
   return j;
 }
 
@@ -111,9 +94,13 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
   using report::Series;
   if (rows.empty()) return true;
   const auto t = column(rows, [](const LogRow& r) { return r.t; });
-  const std::string title =
-      s.name + " (" + s.controller.type + ", " + s.observer.type + ", " + s.plant.type + " plant)";
-  const double lim_deg = s.constraints.pitch_limit * kRadToDeg;
+  const std::string observer = observer_name(s.observer.type);
+  const std::string other = observer_name(compared_observer(s.observer.type));
+  const std::string title = s.name + " (" + choice_name("controller.type", s.controller.type) +
+                            ", " + observer + ", " + choice_name("plant.type", s.plant.type) +
+                            " plant)";
+  const OutputLimits& bounds = s.constraints.outputs;
+  const double lim_deg = bounds.pitch_limit * kRadToDeg;
 
   // depth and pitch against their references
   Figure f1;
@@ -123,7 +110,7 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
       "depth [m]",
       {Series{"depth", t, column(rows, [](const LogRow& r) { return r.x[kDepth]; })},
        Series{"reference", t, column(rows, [](const LogRow& r) { return r.ref[0]; }), -1, true}},
-      {s.constraints.depth_min, s.constraints.depth_max}});
+      {bounds.depth_min, bounds.depth_max}});
   f1.panels.push_back(Panel{
       "pitch (nose-up +)",
       "pitch [deg]",
@@ -136,12 +123,13 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
   // elevators: angles and rates
   std::vector<double> bow_rate(rows.size(), 0.0), stern_rate(rows.size(), 0.0);
   for (size_t k = 1; k < rows.size(); ++k) {
-    bow_rate[k] = (rows[k].fins[kBow] - rows[k - 1].fins[kBow]) / s.controller.period * kRadToDeg;
+    bow_rate[k] = (rows[k].fins[kBow] - rows[k - 1].fins[kBow]) / s.controller.period() * kRadToDeg;
     stern_rate[k] =
-        (rows[k].fins[kStern] - rows[k - 1].fins[kStern]) / s.controller.period * kRadToDeg;
+        (rows[k].fins[kStern] - rows[k - 1].fins[kStern]) / s.controller.period() * kRadToDeg;
   }
-  const double bl = s.constraints.bow_limit * kRadToDeg, sl = s.constraints.stern_limit * kRadToDeg;
-  const double rl = s.constraints.fin_rate_limit * kRadToDeg;
+  const ActuatorLimits& act = s.constraints.actuator;
+  const double bl = act.bow_limit * kRadToDeg, sl = act.stern_limit * kRadToDeg;
+  const double rl = act.rate_limit * kRadToDeg;
   Figure f2;
   f2.title = title;
   f2.panels.push_back(Panel{
@@ -166,7 +154,7 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
   if (!report::write_png(f2, dir + "/figures/elevators.png", error)) return false;
 
   // estimation, when an observer estimates
-  if (s.observer.type != "truth" || s.observer.compare) {
+  if (s.observer.type != ObserverType::kTruth || s.observer.compare) {
     Figure f3;
     f3.title = title + ": state estimation";
     auto add = [&](const char* what, const char* unit, int idx) {
@@ -180,10 +168,8 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
         cmp.push_back(r.x_cmp[idx]);
       }
       p.series.push_back(Series{"true", t, truth, 0});
-      p.series.push_back(Series{s.observer.type, t, est, 1, true});
-      if (s.observer.compare) {
-        p.series.push_back(Series{s.observer.type == "foso" ? "roso" : "foso", t, cmp, 2, true});
-      }
+      p.series.push_back(Series{observer, t, est, 1, true});
+      if (s.observer.compare) p.series.push_back(Series{other, t, cmp, 2, true});
       f3.panels.push_back(p);
     };
     // the errors show the comparison better than the overlaid states
@@ -196,10 +182,8 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
         err.push_back(r.x_hat[idx] - r.x[idx]);
         cmp.push_back(r.x_cmp[idx] - r.x[idx]);
       }
-      p.series.push_back(Series{s.observer.type, t, err, 1});
-      if (s.observer.compare) {
-        p.series.push_back(Series{s.observer.type == "foso" ? "roso" : "foso", t, cmp, 2});
-      }
+      p.series.push_back(Series{observer, t, err, 1});
+      if (s.observer.compare) p.series.push_back(Series{other, t, cmp, 2});
       f3.panels.push_back(p);
     };
     add("heave velocity w (down +)", "w [m/s]", kHeaveVel);
@@ -210,7 +194,7 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
   }
 
   // wave loads, when there are waves
-  if (s.waves.spectrum != "none") {
+  if (s.waves.sea.spectrum != ocean::SpectrumType::kNone) {
     Figure f4;
     f4.title = title + ": wave loads on the hull";
     f4.panels.push_back(
@@ -228,8 +212,7 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
 
 RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   RunOutcome out;
-  const std::shared_ptr<const ocean::WaveField> waves = make_wave_field(s);
-  LoopParts parts = make_loop_parts(s, waves);
+  const RunModel model = build_run_model(s);
 
   std::ofstream log;
   if (!opt.out_dir.empty()) {
@@ -237,40 +220,43 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
     // the resolved scenario names the model by its full path, so that the
     // run directory can be re-rendered from anywhere
     Scenario resolved = s;
-    if (s.plant.type == "mujoco") resolved.plant.model = fs::absolute(s.model_path()).string();
+    if (s.plant.type == PlantType::kMujoco) {
+      resolved.plant.model = fs::absolute(s.model_path()).string();
+    }
     std::ofstream(opt.out_dir + "/scenario.yaml") << scenario_to_yaml(resolved);
     log.open(opt.out_dir + "/log.csv");
     if (!log) throw std::runtime_error("cannot write " + opt.out_dir + "/log.csv");
     log << log_csv_header();
   }
 
-  // MuJoCo runs also record the trajectory (qpos at the render frame rate),
-  // so that a video can be made again without re-simulating
+  // plants with something to draw also record the trajectory (their
+  // configuration at the render frame rate), so that a video can be made
+  // again without re-simulating
   std::unique_ptr<TrajectoryWriter> trajectory;
-  if (auto* mj = dynamic_cast<physics::MujocoPlant*>(parts.plant.get());
-      mj && !opt.out_dir.empty()) {
-    trajectory = std::make_unique<TrajectoryWriter>(opt.out_dir + "/trajectory.csv", s.render.fps,
-                                                    mj->model()->nq);
-    const ReferenceFn reference = make_reference(s);
-    mj->set_step_callback([mj, &trajectory, reference](const mjModel*, const mjData* d) {
-      if (!trajectory->due(d->time)) return;
-      const physics::SnamePose pose = mj->pose();
-      const Vector2 fins = mj->fins();
-      const Vector2 ref = reference(d->time);
-      trajectory->write(d->time, d->qpos, pose.depth, pose.pitch, fins[kBow], fins[kStern], ref[0],
-                        ref[1]);
-    });
-  }
-
   ProgressBar bar(opt.progress_label, s.duration, opt.quiet);
   LoopHooks hooks;
+  hooks.on_start = [&](ClosedLoop& loop) {
+    const int nq = static_cast<int>(loop.plant().configuration().size());
+    if (opt.out_dir.empty() || nq == 0) return;
+    trajectory =
+        std::make_unique<TrajectoryWriter>(opt.out_dir + "/trajectory.csv", s.render.fps, nq);
+    loop.plant().set_substep_hook([&trajectory, &model](const Plant& plant) {
+      const double t = plant.time();
+      if (!trajectory->due(t)) return;
+      const Vector4 x = plant.state();
+      const Vector2 fins = plant.fins();
+      const Vector2 ref = model.reference(t);
+      trajectory->write(t, plant.configuration().data(), x[kDepth], x[kPitch], fins[kBow],
+                        fins[kStern], ref[0], ref[1]);
+    });
+  };
   if (log.is_open()) hooks.on_row = [&](const LogRow& r) { log << log_csv_row(r); };
   hooks.on_progress = [&](double t) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "t = %.1f / %.1f s", t, s.duration);
     bar.update(t, buf);
   };
-  out.loop = run_closed_loop(s, parts, hooks);
+  out.loop = run_closed_loop(model, hooks);
   bar.finish(out.loop.ok ? "done" : "stopped");
   if (log.is_open()) log.close();
   if (trajectory) trajectory->flush();
@@ -278,6 +264,7 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   out.ok = out.loop.ok;
   out.status = out.loop.status;
   out.metrics = compute_metrics(s, out.loop.rows);
+  set_wall_time(&out.metrics, out.loop.wall_time_s);
   out.summary = make_summary(s, out.loop, out.metrics);
 
   if (!opt.out_dir.empty()) {

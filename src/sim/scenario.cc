@@ -21,7 +21,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-enum class Kind { kDouble, kInt, kInt64, kString, kBool, kDepthRef };
+enum class Kind { kDouble, kInt, kInt64, kString, kChoice, kBool, kDepthRef };
 
 // One scenario key: its dotted path, type, range or choices, and where it
 // lives in the Scenario struct.
@@ -32,9 +32,19 @@ struct Field {
   double min = -kInf;  // range of the value as written in the file
   double max = kInf;
   bool min_exclusive = false;
-  std::vector<std::string> choices;  // strings: allowed values (empty = any)
+  std::vector<std::string> choices;  // choices: the names, in the order of choice_values
   double scale = 1.0;                // file value * scale = stored value
   std::string unit;
+  std::vector<int> choice_values;                  // choices: the enum values of the names
+  std::function<int(Scenario&)> get_choice;        // choices: the stored enum as int
+  std::function<void(Scenario&, int)> set_choice;  // choices: store an enum value
+  // The name of a choice's value ("" if none matches).
+  std::string choice_name(int value) const {
+    for (size_t i = 0; i < choices.size(); ++i) {
+      if (choice_values[i] == value) return choices[i];
+    }
+    return "";
+  }
 };
 
 #define AUVDIVE_REF(member) [](Scenario& s) -> void* { return &s.member; }
@@ -54,17 +64,18 @@ Field real(std::string path, std::function<void*(Scenario&)> ref, double lo, dou
 Field integer(std::string path, std::function<void*(Scenario&)> ref, double lo, double hi) {
   return Field{std::move(path), Kind::kInt, std::move(ref), lo, hi, false, {}, 1.0, ""};
 }
+// A key whose value is one of named enum values, stored as the enum.
+template <class Enum>
 Field choice(std::string path, std::function<void*(Scenario&)> ref,
-             std::vector<std::string> choices) {
-  return Field{std::move(path),
-               Kind::kString,
-               std::move(ref),
-               -kInf,
-               kInf,
-               false,
-               std::move(choices),
-               1.0,
-               ""};
+             std::vector<std::pair<std::string, Enum>> names) {
+  Field f{std::move(path), Kind::kChoice, ref, -kInf, kInf, false, {}, 1.0, ""};
+  for (const auto& [name, value] : names) {
+    f.choices.push_back(name);
+    f.choice_values.push_back(static_cast<int>(value));
+  }
+  f.get_choice = [ref](Scenario& s) { return static_cast<int>(*static_cast<Enum*>(ref(s))); };
+  f.set_choice = [ref](Scenario& s, int v) { *static_cast<Enum*>(ref(s)) = static_cast<Enum>(v); };
+  return f;
 }
 Field text(std::string path, std::function<void*(Scenario&)> ref) {
   return Field{std::move(path), Kind::kString, std::move(ref), -kInf, kInf, false, {}, 1.0, ""};
@@ -82,11 +93,15 @@ const std::vector<Field>& schema() {
       real("duration", AUVDIVE_REF(duration), 0.0, 1e6, "s", true),
       seed("seed", AUVDIVE_REF(seed)),
 
-      choice("plant.type", AUVDIVE_REF(plant.type), {"paper", "mujoco"}),
+      choice<PlantType>("plant.type", AUVDIVE_REF(plant.type),
+                        {{"paper", PlantType::kPaper}, {"mujoco", PlantType::kMujoco}}),
       text("plant.model", AUVDIVE_REF(plant.model)),
-      real("plant.timestep", AUVDIVE_REF(plant.timestep), 1e-5, 0.05, "s"),
-      choice("plant.integrator", AUVDIVE_REF(plant.integrator), {"euler", "rk4", "implicit"}),
-      real("plant.wave_update_period", AUVDIVE_REF(plant.wave_update_period), 0.0, 0.5, "s"),
+      real("plant.timestep", AUVDIVE_REF(plant.mujoco.timestep), 1e-5, 0.05, "s"),
+      choice<physics::MujocoIntegrator>("plant.integrator", AUVDIVE_REF(plant.mujoco.integrator),
+                                        {{"euler", physics::MujocoIntegrator::kEuler},
+                                         {"rk4", physics::MujocoIntegrator::kRk4},
+                                         {"implicit", physics::MujocoIntegrator::kImplicit}}),
+      real("plant.wave_update_period", AUVDIVE_REF(plant.mujoco.wave_update_period), 0.0, 0.5, "s"),
 
       real("vehicle.speed", AUVDIVE_REF(vehicle.speed), 0.0, 10.0, "m/s", true),
       real("vehicle.length", AUVDIVE_REF(vehicle.length), 0.1, 100.0, "m"),
@@ -94,23 +109,31 @@ const std::vector<Field>& schema() {
       real("vehicle.heave_mass", AUVDIVE_REF(vehicle.heave_mass), 1.0, 1e7, "kg"),
       real("vehicle.pitch_inertia", AUVDIVE_REF(vehicle.pitch_inertia), 1.0, 1e8, "kg m^2"),
 
-      choice("controller.type", AUVDIVE_REF(controller.type), {"pid", "pc-nmol", "npc"}),
-      real("controller.period", AUVDIVE_REF(controller.period), 0.001, 10.0, "s"),
-      integer("controller.horizon", AUVDIVE_REF(controller.horizon), 1, 500),
-      integer("controller.control_horizon", AUVDIVE_REF(controller.control_horizon), 1, 50),
-      real("controller.output_weight", AUVDIVE_REF(controller.output_weight), 0.0, 1e9, "", true),
-      real("controller.input_weight", AUVDIVE_REF(controller.input_weight), 0.0, 1e9, "", true),
-      choice("controller.qp_solver", AUVDIVE_REF(controller.qp_solver), {"active-set", "hildreth"}),
-      choice("controller.linearization", AUVDIVE_REF(controller.linearization),
-             {"paper", "taylor", "quasi-lpv"}),
-      integer("controller.hildreth_max_iterations", AUVDIVE_REF(controller.hildreth_max_iterations),
+      choice<ControllerType>("controller.type", AUVDIVE_REF(controller.type),
+                             {{"pid", ControllerType::kPid},
+                              {"pc-nmol", ControllerType::kPcNmol},
+                              {"npc", ControllerType::kNpc}}),
+      real("controller.period", AUVDIVE_REF(controller.predictive.horizon.period), 0.001, 10.0, "s"),
+      integer("controller.horizon", AUVDIVE_REF(controller.predictive.horizon.horizon), 1, 500),
+      integer("controller.control_horizon", AUVDIVE_REF(controller.predictive.horizon.control_horizon), 1, 50),
+      real("controller.output_weight", AUVDIVE_REF(controller.predictive.horizon.output_weight), 0.0, 1e9, "", true),
+      real("controller.input_weight", AUVDIVE_REF(controller.predictive.horizon.input_weight), 0.0, 1e9, "", true),
+      choice<QpBackend>("controller.qp_solver", AUVDIVE_REF(controller.predictive.qp_solver),
+                        {{"active-set", QpBackend::kActiveSet}, {"hildreth", QpBackend::kHildreth}}),
+      choice<Linearization>("controller.linearization",
+                            AUVDIVE_REF(controller.predictive.linearization),
+                            {{"paper", Linearization::kPaper},
+                             {"taylor", Linearization::kTaylor},
+                             {"quasi-lpv", Linearization::kQuasiLpv}}),
+      integer("controller.hildreth_max_iterations", AUVDIVE_REF(controller.predictive.hildreth_max_iterations),
               1, 1000000),
-      real("controller.hildreth_tolerance", AUVDIVE_REF(controller.hildreth_tolerance), 0.0, 1.0,
+      real("controller.hildreth_tolerance", AUVDIVE_REF(controller.predictive.hildreth_tolerance), 0.0, 1.0,
            "", true),
-      real("controller.soft_penalty", AUVDIVE_REF(controller.soft_penalty), 0.0, 1e12, "", true),
+      real("controller.soft_penalty", AUVDIVE_REF(controller.predictive.soft_penalty), 0.0, 1e12, "", true),
       real("controller.pitch_backoff_deg", AUVDIVE_REF(controller.pitch_backoff), 0.0, 90, "deg"),
-      choice("controller.prediction_model", AUVDIVE_REF(controller.prediction_model),
-             {"paper", "linear"}),
+      choice<PredictionModel>(
+          "controller.prediction_model", AUVDIVE_REF(controller.prediction_model),
+          {{"paper", PredictionModel::kPaper}, {"linear", PredictionModel::kLinear}}),
       real("controller.pid.depth_kp", AUVDIVE_REF(controller.pid.depth_kp), 0.0, 1e3, ""),
       real("controller.pid.depth_ki", AUVDIVE_REF(controller.pid.depth_ki), 0.0, 1e3, ""),
       real("controller.pid.depth_kd", AUVDIVE_REF(controller.pid.depth_kd), 0.0, 1e3, ""),
@@ -124,13 +147,17 @@ const std::vector<Field>& schema() {
       real("controller.npc.tolerance", AUVDIVE_REF(controller.npc.tolerance), 0.0, 1.0, "", true),
       flag("controller.npc.force_failure", AUVDIVE_REF(controller.npc.force_failure)),
 
-      choice("observer.type", AUVDIVE_REF(observer.type), {"truth", "roso", "foso"}),
-      choice("observer.gain", AUVDIVE_REF(observer.gain), {"lmi", "paper"}),
-      real("observer.lipschitz", AUVDIVE_REF(observer.lipschitz), 0.0, 1e3, ""),
-      real("observer.initial.heave_vel", AUVDIVE_REF(observer.heave_vel), -10, 10, "m/s"),
-      real("observer.initial.pitch_rate", AUVDIVE_REF(observer.pitch_rate), -10, 10, "rad/s"),
-      real("observer.initial.depth", AUVDIVE_REF(observer.depth), -100, 1000, "m"),
-      real("observer.initial.pitch_deg", AUVDIVE_REF(observer.pitch), -90, 90, "deg"),
+      choice<ObserverType>("observer.type", AUVDIVE_REF(observer.type),
+                           {{"truth", ObserverType::kTruth},
+                            {"roso", ObserverType::kRoso},
+                            {"foso", ObserverType::kFoso}}),
+      choice<RosoGainChoice>("observer.gain", AUVDIVE_REF(observer.design.gain),
+                             {{"lmi", RosoGainChoice::kLmi}, {"paper", RosoGainChoice::kPaper}}),
+      real("observer.lipschitz", AUVDIVE_REF(observer.design.lipschitz), 0.0, 1e3, ""),
+      real("observer.initial.heave_vel", AUVDIVE_REF(observer.design.initial_estimate[kHeaveVel]), -10, 10, "m/s"),
+      real("observer.initial.pitch_rate", AUVDIVE_REF(observer.design.initial_estimate[kPitchRate]), -10, 10, "rad/s"),
+      real("observer.initial.depth", AUVDIVE_REF(observer.design.initial_estimate[kDepth]), -100, 1000, "m"),
+      real("observer.initial.pitch_deg", AUVDIVE_REF(observer.design.initial_estimate[kPitch]), -90, 90, "deg"),
       flag("observer.compare", AUVDIVE_REF(observer.compare)),
 
       Field{"reference.depth",
@@ -144,13 +171,13 @@ const std::vector<Field>& schema() {
             "m"},
       real("reference.pitch_deg", AUVDIVE_REF(reference.pitch), -90, 90, "deg"),
 
-      real("constraints.bow_limit_deg", AUVDIVE_REF(constraints.bow_limit), 0, 90, "deg", true),
-      real("constraints.stern_limit_deg", AUVDIVE_REF(constraints.stern_limit), 0, 90, "deg", true),
-      real("constraints.fin_rate_limit_deg_s", AUVDIVE_REF(constraints.fin_rate_limit), 0, 1000,
+      real("constraints.bow_limit_deg", AUVDIVE_REF(constraints.actuator.bow_limit), 0, 90, "deg", true),
+      real("constraints.stern_limit_deg", AUVDIVE_REF(constraints.actuator.stern_limit), 0, 90, "deg", true),
+      real("constraints.fin_rate_limit_deg_s", AUVDIVE_REF(constraints.actuator.rate_limit), 0, 1000,
            "deg/s", true),
-      real("constraints.pitch_limit_deg", AUVDIVE_REF(constraints.pitch_limit), 0, 90, "deg", true),
-      real("constraints.depth_min", AUVDIVE_REF(constraints.depth_min), -100, 1000, "m"),
-      real("constraints.depth_max", AUVDIVE_REF(constraints.depth_max), -100, 1000, "m"),
+      real("constraints.pitch_limit_deg", AUVDIVE_REF(constraints.outputs.pitch_limit), 0, 90, "deg", true),
+      real("constraints.depth_min", AUVDIVE_REF(constraints.outputs.depth_min), -100, 1000, "m"),
+      real("constraints.depth_max", AUVDIVE_REF(constraints.outputs.depth_max), -100, 1000, "m"),
 
       real("initial.depth", AUVDIVE_REF(initial.depth), -10, 1000, "m"),
       real("initial.pitch_deg", AUVDIVE_REF(initial.pitch), -90, 90, "deg"),
@@ -161,22 +188,29 @@ const std::vector<Field>& schema() {
       real("sensors.pitch_noise_std_deg", AUVDIVE_REF(sensors.pitch_noise_std), 0, 45, "deg"),
       integer("sensors.delay_steps", AUVDIVE_REF(sensors.delay_steps), 0, 1000),
 
-      choice("waves.spectrum", AUVDIVE_REF(waves.spectrum),
-             {"none", "pierson-moskowitz", "jonswap"}),
-      real("waves.significant_height", AUVDIVE_REF(waves.significant_height), 0, 20, "m"),
-      real("waves.peak_period", AUVDIVE_REF(waves.peak_period), 0.5, 60, "s"),
-      choice("waves.period_convention", AUVDIVE_REF(waves.period_convention),
-             {"peak", "mean", "zero-crossing"}),
-      real("waves.jonswap_gamma", AUVDIVE_REF(waves.jonswap_gamma), 1.0, 10.0, ""),
-      real("waves.encounter_angle_deg", AUVDIVE_REF(waves.encounter_angle), -360, 360, "deg"),
-      integer("waves.components", AUVDIVE_REF(waves.components), 1, 100000),
-      real("waves.omega_min", AUVDIVE_REF(waves.omega_min), 0.0, 100, "rad/s", true),
-      real("waves.omega_max", AUVDIVE_REF(waves.omega_max), 0.0, 100, "rad/s", true),
+      choice<ocean::SpectrumType>("waves.spectrum", AUVDIVE_REF(waves.sea.spectrum),
+                                  {{"none", ocean::SpectrumType::kNone},
+                                   {"pierson-moskowitz", ocean::SpectrumType::kPiersonMoskowitz},
+                                   {"jonswap", ocean::SpectrumType::kJonswap}}),
+      real("waves.significant_height", AUVDIVE_REF(waves.sea.significant_height), 0, 20, "m"),
+      real("waves.peak_period", AUVDIVE_REF(waves.sea.period), 0.5, 60, "s"),
+      choice<ocean::PeriodConvention>("waves.period_convention",
+                                      AUVDIVE_REF(waves.sea.convention),
+                                      {{"peak", ocean::PeriodConvention::kPeak},
+                                       {"mean", ocean::PeriodConvention::kMean},
+                                       {"zero-crossing", ocean::PeriodConvention::kZeroCrossing}}),
+      real("waves.jonswap_gamma", AUVDIVE_REF(waves.sea.jonswap_gamma), 1.0, 10.0, ""),
+      real("waves.encounter_angle_deg", AUVDIVE_REF(waves.sea.heading), -360, 360, "deg"),
+      integer("waves.components", AUVDIVE_REF(waves.sea.components), 1, 100000),
+      real("waves.omega_min", AUVDIVE_REF(waves.sea.omega_min), 0.0, 100, "rad/s", true),
+      real("waves.omega_max", AUVDIVE_REF(waves.sea.omega_max), 0.0, 100, "rad/s", true),
       real("waves.drag_coefficient", AUVDIVE_REF(waves.drag_coefficient), 0, 10, ""),
       real("waves.inertia_coefficient", AUVDIVE_REF(waves.inertia_coefficient), 0, 10, ""),
-      seed("waves.seed", AUVDIVE_REF(waves.seed)),
+      seed("waves.seed", AUVDIVE_REF(waves.sea.seed)),
       integer("waves.strips", AUVDIVE_REF(waves.strips), 2, 1000),
-      choice("waves.load_mapping", AUVDIVE_REF(waves.load_mapping), {"physical", "paper"}),
+      choice<WaveLoadMapping>(
+          "waves.load_mapping", AUVDIVE_REF(waves.load_mapping),
+          {{"physical", WaveLoadMapping::kPhysical}, {"paper", WaveLoadMapping::kPaper}}),
       real("waves.load_scale", AUVDIVE_REF(waves.load_scale), 0, 1e3, ""),
 
       real("perturb.mass", AUVDIVE_REF(perturb.mass), 0.1, 10, "", true),
@@ -194,7 +228,11 @@ const std::vector<Field>& schema() {
       integer("render.fps", AUVDIVE_REF(render.fps), 1, 240),
       integer("render.width", AUVDIVE_REF(render.width), 16, 7680),
       integer("render.height", AUVDIVE_REF(render.height), 16, 4320),
-      choice("render.camera", AUVDIVE_REF(render.camera), {"side", "chase", "below", "above"}),
+      choice<RenderCamera>("render.camera", AUVDIVE_REF(render.camera),
+                           {{"side", RenderCamera::kSide},
+                            {"chase", RenderCamera::kChase},
+                            {"below", RenderCamera::kBelow},
+                            {"above", RenderCamera::kAbove}}),
   };
   return fields;
 }
@@ -261,16 +299,19 @@ void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::str
       }
       break;
     }
-    case Kind::kString: {
+    case Kind::kString:
       if (!n.IsScalar()) fail_expected(source, f.path, "a string", n);
-      const std::string v = n.Scalar();
-      if (!f.choices.empty() &&
-          std::find(f.choices.begin(), f.choices.end(), v) == f.choices.end()) {
+      *static_cast<std::string*>(p) = n.Scalar();
+      break;
+    case Kind::kChoice: {
+      const auto it = n.IsScalar() ? std::find(f.choices.begin(), f.choices.end(), n.Scalar())
+                                   : f.choices.end();
+      if (it == f.choices.end()) {
         std::string what = "one of";
         for (const auto& c : f.choices) what += " '" + c + "'";
         fail_expected(source, f.path, what, n);
       }
-      *static_cast<std::string*>(p) = v;
+      f.set_choice(s, f.choice_values[it - f.choices.begin()]);
       break;
     }
     case Kind::kBool: {
@@ -369,30 +410,33 @@ void check(bool ok, const std::string& source, const std::string& msg) {
 
 // Checks that involve more than one key.
 void validate(const Scenario& s, const std::string& src) {
-  check(s.constraints.depth_min < s.constraints.depth_max, src,
+  const OutputLimits& out = s.constraints.outputs;
+  const HorizonSpec& h = s.controller.predictive.horizon;
+  const double Ts = s.controller.period();
+  check(out.depth_min < out.depth_max, src,
         "constraints.depth_min must be below constraints.depth_max");
-  check(s.controller.pitch_backoff < s.constraints.pitch_limit, src,
+  check(s.controller.pitch_backoff < out.pitch_limit, src,
         "controller.pitch_backoff_deg must be below constraints.pitch_limit_deg");
-  check(s.controller.control_horizon <= s.controller.horizon, src,
+  check(h.control_horizon <= h.horizon, src,
         "controller.control_horizon must not exceed controller.horizon");
-  check(s.waves.omega_min < s.waves.omega_max, src,
+  check(s.waves.sea.omega_min < s.waves.sea.omega_max, src,
         "waves.omega_min must be below waves.omega_max");
-  if (s.plant.type == "paper") {
-    check(std::abs(s.controller.period - 0.1) < 1e-12, src,
+  if (s.plant.type == PlantType::kPaper) {
+    check(std::abs(Ts - 0.1) < 1e-12, src,
           "controller.period: the paper plant is the Euler model at Ts = 0.1 s; expected 0.1, "
           "got " +
-              fmt(s.controller.period));
+              fmt(Ts));
   } else {
-    const double n = s.controller.period / s.plant.timestep;
+    const double n = Ts / s.plant.mujoco.timestep;
     check(std::abs(n - std::round(n)) < 1e-6 && std::round(n) >= 1, src,
-          "plant.timestep must divide controller.period (" + fmt(s.plant.timestep) + " into " +
-              fmt(s.controller.period) + ")");
+          "plant.timestep must divide controller.period (" + fmt(s.plant.mujoco.timestep) +
+              " into " + fmt(Ts) + ")");
   }
-  if (s.controller.type != "pid") {
-    check(std::abs(s.controller.period - 0.1) < 1e-12, src,
+  if (s.controller.type != ControllerType::kPid) {
+    check(std::abs(Ts - 0.1) < 1e-12, src,
           "controller.period: the predictive controllers use the paper's model at Ts = 0.1 s; "
           "expected 0.1, got " +
-              fmt(s.controller.period));
+              fmt(Ts));
   }
 }
 
@@ -416,8 +460,8 @@ void apply_override(YAML::Node& root, const Override& o, const std::string& sour
 
 }  // namespace
 
-double Scenario::depth_ref(double t) const {
-  const auto& p = reference.depth;
+double ScenarioReference::depth_at(double t) const {
+  const auto& p = depth;
   if (p.empty()) return 0.0;
   if (t <= p.front().first) return p.front().second;
   for (size_t i = 1; i < p.size(); ++i) {
@@ -464,6 +508,28 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
   return s;
 }
 
+Scenario with_overrides(const Scenario& base, const std::vector<Override>& overrides,
+                        const std::string& source) {
+  Scenario s = base;
+  for (const Override& o : overrides) {
+    const Field* f = find_field(o.path);
+    if (!f) {
+      const auto dot = o.path.rfind('.');
+      const std::string prefix = dot == std::string::npos ? "" : o.path.substr(0, dot + 1);
+      throw ScenarioError(source + ": " + o.path + ": unknown key; expected one of: " +
+                          keys_under(prefix));
+    }
+    read_field(*f, parse_override_value(o), s, source);
+  }
+  validate(s, source);
+  return s;
+}
+
+std::string choice_name(const std::string& path, int value) {
+  const Field* f = find_field(path);
+  return f && f->kind == Kind::kChoice ? f->choice_name(value) : std::string();
+}
+
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
   return parse_scenario(read_input_file(path, "scenario file"), path, overrides);
 }
@@ -498,6 +564,9 @@ std::string scenario_to_yaml(const Scenario& s_in) {
         break;
       case Kind::kString:
         leaf = *static_cast<std::string*>(p);
+        break;
+      case Kind::kChoice:
+        leaf = f.choice_name(f.get_choice(s));
         break;
       case Kind::kBool:
         leaf = *static_cast<bool*>(p) ? "true" : "false";

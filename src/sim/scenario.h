@@ -13,6 +13,15 @@
 #include <utility>
 #include <vector>
 
+#include "controllers/baseline/pid.h"
+#include "controllers/mpc/npc.h"
+#include "controllers/mpc/pc_nmol.h"
+#include "controllers/observer/observer_factory.h"
+#include "src/ocean/wave_field.h"
+#include "src/physics/mujoco_plant.h"
+#include "src/plant/paper_plant.h"
+#include "src/sim/sensors.h"
+
 namespace auvdive {
 
 // A bad scenario (or sweep) file or override: the message names the file,
@@ -22,12 +31,23 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What drives the loop, as the scenario names it ("paper", "mujoco").
+enum class PlantType { kPaper, kMujoco };
+enum class ControllerType { kPid, kPcNmol, kNpc };
+// The predictive controllers' and observers' model: the paper's, or the
+// paper's with g switched off (linear).
+enum class PredictionModel { kPaper, kLinear };
+enum class RenderCamera { kSide, kChase, kBelow, kAbove };
+
+// Each group holds the configuration structs of the components it sets,
+// so that a default is written once, where the component is defined. The
+// fields a scenario does not set (models, bounds taken from other keys)
+// are filled when the run is built (build_run_model).
+
 struct ScenarioPlant {
-  std::string type = "paper";                    // paper | mujoco
+  PlantType type = PlantType::kPaper;
   std::string model = "models/dolphin_mk2.xml";  // MJCF, relative to the scenario's directory
-  double timestep = 0.001;                       // MuJoCo step [s]
-  std::string integrator = "euler";              // euler | rk4 | implicit
-  double wave_update_period = 0.02;              // wave kinematics refresh [s]
+  physics::MujocoStepSettings mujoco;             // timestep, integrator, wave_update_period
 };
 
 struct ScenarioVehicle {
@@ -38,67 +58,45 @@ struct ScenarioVehicle {
   double pitch_inertia = 8900.0;  // effective pitch inertia for the paper plant [kg m^2]
 };
 
-struct ScenarioPid {
-  double depth_kp = 0.2;        // heave acceleration per metre of depth error [1/s^2]
-  double depth_ki = 0.002;      // [1/s^3]
-  double depth_kd = 0.4;        // per m/s of depth rate [1/s]
-  double pitch_kp = 0.5;        // pitch acceleration per rad of pitch error [1/s^2]
-  double pitch_kd = 1.2;        // per rad/s of pitch rate [1/s]
-  double integral_limit = 2.0;  // |integral of depth error| cap [m s]
-};
-
-struct ScenarioNpc {
-  int max_iterations = 50;
-  double max_time = 0.05;      // per sample [s]
-  double tolerance = 1e-6;     // relative tolerance on the cost
-  bool force_failure = false;  // testing: make every solve fail
-};
-
 struct ScenarioController {
-  std::string type = "pid";              // pid | pc-nmol | npc
-  double period = 0.1;                   // control period Ts [s]
-  int horizon = 30;                      // Np
-  int control_horizon = 2;               // Nu
-  double output_weight = 1.0;            // Q = q I
-  double input_weight = 10.0;            // R = r I (on moves)
-  std::string qp_solver = "active-set";  // active-set | hildreth
-  std::string linearization = "paper";   // paper | taylor | quasi-lpv
-  int hildreth_max_iterations = 200;
-  double hildreth_tolerance = 1e-8;
-  double soft_penalty = 1e4;  // exact penalty on output-bound slack
+  ControllerType type = ControllerType::kPid;
+  // PC-NMOL's settings: the horizon (controller.period is its period, the
+  // loop's control period for every controller), weights, QP backend,
+  // linearization, Hildreth's cap and the soft penalty. NPC uses the same
+  // horizon, weights and penalty (the two differ in their prediction).
+  PcNmolConfig predictive;
+  NpcConfig npc;  // its solver settings: max_iterations, max_time, tolerance, force_failure
+  PidConfig pid;  // its gains
   // The predictive controllers constrain |pitch| <= pitch_limit - backoff
   // (constraint tightening: a margin for the physics not being the model);
   // the metrics keep the true limit.
   double pitch_backoff = 0.0;
-  std::string prediction_model = "paper";  // paper | linear (g switched off)
-  ScenarioPid pid;
-  ScenarioNpc npc;
+  PredictionModel prediction_model = PredictionModel::kPaper;
+
+  double period() const { return predictive.horizon.period; }
 };
 
 struct ScenarioObserver {
-  std::string type = "truth";  // truth | roso | foso
-  std::string gain = "lmi";    // lmi | paper
-  double lipschitz = 0.01;
-  double heave_vel = 0.0;  // initial estimate
-  double pitch_rate = 0.0;
-  double depth = 0.0;
-  double pitch = 0.0;
-  bool compare = false;  // also run the other observer on the same data (Fig. 2)
+  ObserverType type = ObserverType::kTruth;
+  ObserverConfig design;  // gain, Lipschitz constant, initial estimate (observer.initial.*)
+  bool compare = false;   // also run the other observer on the same data (Fig. 2)
 };
 
 struct ScenarioReference {
   // [time, depth] points, linear in between, held after the last.
   std::vector<std::pair<double, double>> depth = {{0.0, 3.5}};
   double pitch = 0.0;
+
+  // The depth reference at time t.
+  double depth_at(double t) const;
 };
 
+// The true limits: the servos enforce the actuator's, the metrics count
+// both; the predictive controllers plan to them (pitch tightened by the
+// back-off).
 struct ScenarioConstraints {
-  double bow_limit = 30.0 * M_PI / 180.0;
-  double stern_limit = 25.0 * M_PI / 180.0;
-  double fin_rate_limit = 5.0 * M_PI / 180.0;
-  double pitch_limit = 5.0 * M_PI / 180.0;
-  double depth_min = 0.0;
-  double depth_max = 5.0;
+  ActuatorLimits actuator;
+  OutputLimits outputs;
 };
 
 struct ScenarioInitial {
@@ -108,40 +106,17 @@ struct ScenarioInitial {
   double pitch_rate = 0.0;
 };
 
-struct ScenarioSensors {
-  double depth_noise_std = 0.0;  // [m]
-  double pitch_noise_std = 0.0;  // [rad]
-  int delay_steps = 0;           // measurement delay in control periods
-};
-
 struct ScenarioWaves {
-  std::string spectrum = "none";  // none | pierson-moskowitz | jonswap
-  double significant_height = 0.88;
-  double peak_period = 7.5;                // the period named by period_convention [s]
-  std::string period_convention = "peak";  // peak | mean | zero-crossing
-  double jonswap_gamma = 3.3;
-  double encounter_angle = 45.0 * M_PI / 180.0;  // 0 = following sea
-  int components = 271;
-  double omega_min = 0.3;  // band [rad/s]
-  double omega_max = 3.0;
+  // The sea (spectrum, Hs, period and its convention, gamma, the encounter
+  // angle as the heading, components, band, seed); calm by default.
+  ocean::SeaSpec sea{.spectrum = ocean::SpectrumType::kNone};
+  // The paper plant's Morison loads on a plain cylinder (the MuJoCo hull's
+  // coefficients are the MJCF's).
   double drag_coefficient = 0.65;
   double inertia_coefficient = 1.95;  // Cm = 1 + Ca on the fluid acceleration
-  std::int64_t seed = 1;
   int strips = 16;
-  std::string load_mapping = "physical";  // physical | paper (paper plant only)
+  WaveLoadMapping load_mapping = WaveLoadMapping::kPhysical;  // paper plant only
   double load_scale = 1.0;
-};
-
-// Multiplicative perturbations of the MJCF vehicle (1 = as modelled).
-struct ScenarioPerturb {
-  double mass = 1.0;
-  double buoyancy = 1.0;
-  double added_mass = 1.0;
-  double drag = 1.0;
-  double lift = 1.0;
-  double fin_area = 1.0;
-  double cg_x = 0.0;  // shift of the centre of gravity forward [m]
-  double cg_z = 0.0;  // shift of the centre of gravity down [m]
 };
 
 struct ScenarioMetrics {
@@ -153,7 +128,7 @@ struct ScenarioRender {
   int fps = 30;
   int width = 1280;
   int height = 720;
-  std::string camera = "side";  // side | chase | below | above
+  RenderCamera camera = RenderCamera::kSide;
 };
 
 struct Scenario {
@@ -167,17 +142,15 @@ struct Scenario {
   ScenarioReference reference;
   ScenarioConstraints constraints;
   ScenarioInitial initial;
-  ScenarioSensors sensors;
+  SensorConfig sensors;
   ScenarioWaves waves;
-  ScenarioPerturb perturb;
+  physics::VehiclePerturbation perturb;  // multiplicative (1 = as modelled) and CG shifts
   ScenarioMetrics metrics;
   ScenarioRender render;
 
   std::string source;      // the file it came from ("" if built in code)
   std::string source_dir;  // its directory, for relative paths (plant.model)
 
-  // The depth reference at time t.
-  double depth_ref(double t) const;
   // plant.model resolved against the scenario's directory.
   std::string model_path() const;
 };
@@ -199,5 +172,18 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
 std::string scenario_to_yaml(const Scenario& s);
 // Every key path the schema knows (for documentation and sweeps).
 std::vector<std::string> scenario_keys();
+// The base with overrides applied and validated, without going through
+// YAML text (sweeps build each run this way). Throws ScenarioError naming
+// `source` and the key.
+Scenario with_overrides(const Scenario& base, const std::vector<Override>& overrides,
+                        const std::string& source);
+
+// The name of a choice key's value as scenario files write it:
+// choice_name("controller.type", s.controller.type) == "pc-nmol".
+std::string choice_name(const std::string& path, int value);
+template <class Enum>
+std::string choice_name(const std::string& path, Enum value) {
+  return choice_name(path, static_cast<int>(value));
+}
 
 }  // namespace auvdive

@@ -9,10 +9,21 @@
 
 namespace auvdive {
 
+// Scenario keys sensors.depth_noise_std, sensors.pitch_noise_std_deg,
+// sensors.delay_steps.
+struct SensorConfig {
+  double depth_noise_std = 0.0;  // [m]
+  double pitch_noise_std = 0.0;  // [rad]
+  int delay_steps = 0;           // measurement delay in control periods
+};
+
 class Sensors {
  public:
-  Sensors(double depth_noise_std, double pitch_noise_std, int delay_steps, std::uint64_t seed)
-      : depth_std_(depth_noise_std), pitch_std_(pitch_noise_std), delay_(delay_steps), rng_(seed) {}
+  Sensors(const SensorConfig& c, std::uint64_t seed)
+      : depth_std_(c.depth_noise_std),
+        pitch_std_(c.pitch_noise_std),
+        delay_(c.delay_steps),
+        rng_(seed) {}
 
   // The measurement [depth, pitch] at this sample of the true state x.
   Vector2 measure(const Vector4& x) {

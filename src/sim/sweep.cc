@@ -381,16 +381,16 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-// Summary keys that are not part of a run's reproducible record.
+// Summary keys that are not part of a run's reproducible record: the
+// run's identity (in the record already) and the wall-clock metrics.
 bool excluded_metric(const std::string& key) {
-  static const std::set<std::string> keys = {"status",
-                                             "controller",
-                                             "seed",
-                                             "scenario",
-                                             "wall_time_s",
-                                             "realtime_factor",
-                                             "solve_time_us_median",
-                                             "solve_time_us_p99"};
+  static const std::set<std::string> keys = [] {
+    std::set<std::string> k = {"status", "controller", "seed", "scenario"};
+    for (const MetricInfo& m : metric_table()) {
+      if (!m.reproducible) k.insert(m.key);
+    }
+    return k;
+  }();
   return keys.count(key) > 0;
 }
 
@@ -399,27 +399,17 @@ bool excluded_metric(const std::string& key) {
 // ---- public: criteria, parameters --------------------------------------------------
 
 const std::vector<PassCriterionInfo>& pass_criteria_table() {
-  static const std::vector<PassCriterionInfo> table = {
-      {"max_constraint_violations", "constraint_violations", 1.0},
-      {"max_depth_iae", "depth_iae", 1.0},
-      {"max_depth_rmse", "depth_rmse", 1.0},
-      {"max_depth_rmse_settled", "depth_rmse_settled", 1.0},
-      {"max_settling_time", "settling_time", 1.0},
-      {"max_depth_overshoot", "depth_overshoot", 1.0},
-      {"max_pitch_rmse_deg", "pitch_rmse", kDegToRad},
-      {"max_abs_pitch_deg", "max_abs_pitch", kDegToRad},
-      {"max_abs_bow_deg", "max_abs_bow", kDegToRad},
-      {"max_abs_stern_deg", "max_abs_stern", kDegToRad},
-      {"max_abs_bow_rate_deg_s", "max_abs_bow_rate", kDegToRad},
-      {"max_abs_stern_rate_deg_s", "max_abs_stern_rate", kDegToRad},
-      {"max_fin_violations", "violations.fins", 1.0},
-      {"max_rate_violations", "violations.rate", 1.0},
-      {"max_pitch_violations", "violations.pitch", 1.0},
-      {"max_depth_violations", "violations.depth", 1.0},
-      {"max_non_optimal_solves", "non_optimal_solves", 1.0},
-      {"max_observer_rmse_heave_vel", "observer_rmse_heave_vel", 1.0},
-      {"max_observer_rmse_pitch_rate", "observer_rmse_pitch_rate", 1.0},
-  };
+  // the metrics that are reproducible and have a criterion; _deg criteria
+  // (angles in rad, rates in rad/s) are written in degrees
+  static const std::vector<PassCriterionInfo> table = [] {
+    std::vector<PassCriterionInfo> t;
+    for (const MetricInfo& m : metric_table()) {
+      if (!m.reproducible || !m.criterion[0]) continue;
+      const bool angle = std::string(m.unit) == "rad" || std::string(m.unit) == "rad/s";
+      t.push_back({m.criterion, m.key, angle ? kDegToRad : 1.0});
+    }
+    return t;
+  }();
   return table;
 }
 
@@ -524,6 +514,7 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
   }
   try {
     sw.base_yaml = scenario_to_yaml(parse_scenario(base_text, sw.base_source, sw.base_overrides));
+    sw.base = parse_scenario(sw.base_yaml, sw.base_source);
   } catch (const ScenarioError& e) {
     // name the key as the user wrote it: --set base.KEY, or base.KEY inline
     std::string m = e.what();
@@ -633,7 +624,7 @@ SweepRun make_sweep_run(const Sweep& sw, long index) {
     r.overrides.push_back(Override{"waves.seed", std::to_string(wave_seed)});
   }
   try {
-    r.scenario = parse_scenario(sw.base_yaml, sw.base_source, r.overrides);
+    r.scenario = with_overrides(sw.base, r.overrides, sw.base_source);
   } catch (const ScenarioError& e) {
     std::string drawn;
     for (const Override& o : r.overrides) drawn += " " + o.path + "=" + o.value;

@@ -93,6 +93,7 @@ struct Sweep {
   std::string source;        // the sweep file ("" if built in code)
   std::string base_source;   // the file the base scenario's relative paths resolve against
   std::string base_yaml;     // the resolved base scenario (scenario_to_yaml, --set base.* applied)
+  Scenario base;             // base_yaml parsed: each run is this with its drawn values
   bool base_inline = false;  // the base is a mapping in the sweep file, not a path
   std::vector<Override> base_overrides;  // --set base.KEY=V, as scenario overrides
   std::vector<std::string> sets;         // every --set it was parsed with, as given

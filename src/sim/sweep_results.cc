@@ -18,30 +18,15 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-// The metric columns of summary.csv, in order.
+// The metric columns of summary.csv, in the metric table's order.
 const std::vector<std::string>& csv_metrics() {
-  static const std::vector<std::string> cols = {"depth_iae",
-                                                "depth_rmse",
-                                                "depth_rmse_settled",
-                                                "pitch_rmse",
-                                                "settling_time",
-                                                "depth_overshoot",
-                                                "max_abs_pitch",
-                                                "max_abs_bow",
-                                                "max_abs_stern",
-                                                "max_abs_bow_rate",
-                                                "max_abs_stern_rate",
-                                                "bow_travel",
-                                                "stern_travel",
-                                                "bow_rate_rms",
-                                                "stern_rate_rms",
-                                                "constraint_violations",
-                                                "non_optimal_solves",
-                                                "observer_rmse_heave_vel",
-                                                "observer_rmse_pitch_rate",
-                                                "wave_heave_force_std",
-                                                "wave_pitch_moment_std",
-                                                "simulated_time"};
+  static const std::vector<std::string> cols = [] {
+    std::vector<std::string> c;
+    for (const MetricInfo& m : metric_table()) {
+      if (m.csv) c.push_back(m.key);
+    }
+    return c;
+  }();
   return cols;
 }
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <thread>
 
-#include "src/sim/components.h"
+#include "src/sim/closed_loop.h"
 #include "src/sim/ocean_setup.h"
 #include "src/sim/progress.h"
 #include "src/sim/sweep.h"
@@ -46,7 +46,8 @@ bool read_dir_sweep(const fs::path& dir, Sweep* out) {
 // be built is found before the sweep starts, not a thousand times over.
 void preflight(const Sweep& sw, const SweepRun& run) {
   try {
-    LoopParts parts = make_loop_parts(run.scenario, make_wave_field(run.scenario));
+    const RunModel model = build_run_model(run.scenario);
+    ClosedLoop parts(model);
   } catch (const std::exception& e) {
     throw ScenarioError((sw.source.empty() ? sw.name : sw.source) + ": run " +
                         std::to_string(run.index) + " cannot be built: " + e.what());

@@ -228,7 +228,7 @@ TEST(NpcTest, RejectsBadConfiguration) {
   c.max_iterations = 0;
   EXPECT_THROW(NpcController{c}, std::invalid_argument);
   c = npc_config(paper_model());
-  c.period = 0.2;
+  c.horizon.period = 0.2;
   EXPECT_THROW(NpcController{c}, std::invalid_argument);
   c = npc_config(paper_model());
   c.soft_penalty = -1;

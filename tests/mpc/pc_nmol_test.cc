@@ -158,8 +158,8 @@ Vector4 diving_state() {
 // the predicted outputs for any dU.
 TEST(PcNmol, CostMatchesTheTrackingCostOfThePrediction) {
   PcNmolConfig cfg = paper_pc_nmol(QpBackend::kActiveSet);
-  cfg.output_weight = 1.7;
-  cfg.input_weight = 3.0;
+  cfg.horizon.output_weight = 1.7;
+  cfg.horizon.input_weight = 3.0;
   PcNmolController controller(cfg);
   const Vector2 u_prev(-0.2, -0.1);
   controller.step({5.0, diving_state(), u_prev, &testing::depth_step_reference()});
@@ -413,16 +413,16 @@ TEST(PcNmol, BadConfigurationsAreRejectedByName) {
   const PcNmolConfig good = paper_pc_nmol(QpBackend::kActiveSet);
   EXPECT_NO_THROW(PcNmolController{good});
   PcNmolConfig c = good;
-  c.horizon = 0;
+  c.horizon.horizon = 0;
   expect_error(c, "horizon");
   c = good;
-  c.control_horizon = 0;
+  c.horizon.control_horizon = 0;
   expect_error(c, "control_horizon");
   c = good;
-  c.input_weight = 0.0;
+  c.horizon.input_weight = 0.0;
   expect_error(c, "input_weight");
   c = good;
-  c.period = 0.05;
+  c.horizon.period = 0.05;
   expect_error(c, "Ts");
   c = good;
   c.soft_penalty = 0.0;
@@ -437,18 +437,8 @@ TEST(PcNmol, BadConfigurationsAreRejectedByName) {
   c.model.A(0, 0) = std::nan("");
   expect_error(c, "model");
   c = good;
-  c.outputs.depth_max = -1.0;
+  c.horizon.outputs.depth_max = -1.0;
   expect_error(c, "depth_min");
-}
-
-TEST(PcNmol, ParsesTheSolverNames) {
-  QpBackend b = QpBackend::kHildreth;
-  EXPECT_TRUE(parse_qp_solver("active-set", &b));
-  EXPECT_EQ(b, QpBackend::kActiveSet);
-  EXPECT_TRUE(parse_qp_solver("hildreth", &b));
-  EXPECT_EQ(b, QpBackend::kHildreth);
-  EXPECT_FALSE(parse_qp_solver("osqp", &b));
-  EXPECT_EQ(PcNmolController(paper_pc_nmol(QpBackend::kActiveSet)).name(), "pc-nmol");
 }
 
 // --- no heap work per step --------------------------------------------------
@@ -467,7 +457,7 @@ TEST(PcNmol, StepsAllocateNothingOnceRunning) {
       const long before = testing::heap_allocations();
       const ControlOutput out = controller.step({s.t, s.x, u_prev, &ref});
       allocated += testing::heap_allocations() - before;
-      u_prev = slew_and_saturate(u_prev, out.u, controller.config().actuator, 0.1);
+      u_prev = slew_and_saturate(u_prev, out.u, controller.config().horizon.actuator, 0.1);
     }
     EXPECT_EQ(allocated, 0) << qp_backend_name(backend);
   }

@@ -135,12 +135,12 @@ std::vector<ClosedLoopSample> run_paper_loop(PcNmolController& controller, doubl
                                              const WaveLoadFn& wave_load = nullptr) {
   PaperPlantConfig pc;
   pc.model = paper_model();
-  pc.limits = controller.config().actuator;
+  pc.limits = controller.config().horizon.actuator;
   pc.wave_load = wave_load;
   PaperModelPlant plant(pc);
   plant.reset(Vector4::Zero());
   controller.reset();
-  const double Ts = controller.config().period;
+  const double Ts = controller.config().horizon.period;
   std::vector<ClosedLoopSample> samples;
   Vector2 u_prev = Vector2::Zero();
   const int steps = static_cast<int>(duration / Ts + 0.5);

@@ -52,7 +52,7 @@ void expect_forms_agree(const Matrix4& T, const Matrix2& G) {
   Vector4 x(0.01, 0.0, 2.0, 0.0);
   for (int k = 0; k < 300; ++k) {
     const Vector2 y = m.output(x);
-    const Vector4 est = roso.estimate({y, x});
+    const Vector4 est = roso.estimate(y);
     EXPECT_LT((est - eq2.x_hat(y)).norm(), 1e-12) << "k = " << k;
     const Vector2 u = elevators(k);
     const Vector4 x_next = m.step(x, u, Vector2(wave(rng), wave(rng)));
@@ -86,7 +86,7 @@ std::pair<double, double> run_from_wrong_estimate(Observer& obs, int steps) {
   double first = 0.0, last = 0.0;
   for (int k = 0; k < steps; ++k) {
     const Vector4 x = plant.state();
-    const Vector4 est = obs.estimate({cfg.model.output(x), x});
+    const Vector4 est = obs.estimate(cfg.model.output(x));
     if (k == 0) first = (est - x).norm();
     last = (est - x).norm();
     plant.advance(elevators(k), cfg.model.Ts);
@@ -138,7 +138,7 @@ Attenuation attenuation(Observer& obs, const DiveModel& m, const Eigen::Index er
   double e2 = 0.0, w2 = 0.0;
   Attenuation a;
   for (int k = 0; k < 400; ++k) {
-    const Vector4 est = obs.estimate({m.output(x), x});
+    const Vector4 est = obs.estimate(m.output(x));
     const Vector4 ez = T * (est - x);
     e2 += ez.head(error_rows).squaredNorm();
     for (const Vector4& s : {x, est}) {
@@ -194,7 +194,7 @@ TEST(ObserverAttenuationTest, StaysUnderGamma) {
 TEST(RosoObserverTest, PropagateBeforeEstimateThrows) {
   RosoObserver obs(paper_model(), Matrix4::Identity(), paper_roso_gain());
   EXPECT_THROW(obs.propagate(Vector2::Zero()), std::logic_error);
-  obs.estimate({Vector2(1.0, 0.0), Vector4::Zero()});
+  obs.estimate(Vector2(1.0, 0.0));
   EXPECT_NO_THROW(obs.propagate(Vector2::Zero()));
   EXPECT_THROW(obs.propagate(Vector2::Zero()), std::logic_error);
   FosoObserver foso(paper_model(), Matrix42::Zero());
@@ -204,7 +204,7 @@ TEST(RosoObserverTest, PropagateBeforeEstimateThrows) {
 TEST(RosoObserverTest, EstimateUsesTheMeasurementForMeasuredStates) {
   RosoObserver obs(paper_model(), Matrix4::Identity(), paper_roso_gain(),
                    Vector4(0.05, 0.01, 9.0, 0.3));
-  const Vector4 est = obs.estimate({Vector2(2.5, -0.04), Vector4::Zero()});
+  const Vector4 est = obs.estimate(Vector2(2.5, -0.04));
   EXPECT_EQ(est[kDepth], 2.5);
   EXPECT_EQ(est[kPitch], -0.04);
   EXPECT_NEAR(est[kHeaveVel], 0.05, 1e-15);  // chi(0) = z1_hat(0) - G y(0)
@@ -218,29 +218,26 @@ TEST(FosoObserverTest, OneStepIsTheSundarapandianUpdate) {
   const Vector4 x0(0.04, -0.02, 1.5, 0.02);
   FosoObserver obs(m, L, x0);
   const Vector2 y(1.7, 0.01), u(0.1, -0.05);
-  EXPECT_EQ(obs.estimate({y, Vector4::Zero()}), x0);
+  EXPECT_EQ(obs.estimate(y), x0);
   obs.propagate(u);
   const Vector4 expected = m.A * x0 + m.g(x0) + m.B * u + L * (y - m.C * x0);
-  EXPECT_LT((obs.estimate({y, Vector4::Zero()}) - expected).norm(), 1e-15);
+  EXPECT_LT((obs.estimate(y) - expected).norm(), 1e-15);
 }
 
-TEST(ObserverFactoryTest, BuildsByName) {
+TEST(ObserverFactoryTest, BuildsByType) {
   ObserverConfig c;
   c.model = paper_model();
-  for (const char* type : {"truth", "roso", "foso"}) {
-    c.type = type;
-    EXPECT_EQ(make_observer(c)->name(), type);
-  }
-  c.type = "roso";
-  c.gain = "paper";
+  c.type = ObserverType::kRoso;
+  EXPECT_EQ(make_observer(c)->name(), "roso");
+  c.type = ObserverType::kFoso;
+  EXPECT_EQ(make_observer(c)->name(), "foso");
+  c.type = ObserverType::kTruth;
+  EXPECT_THROW(make_observer(c), std::invalid_argument);
+  c.type = ObserverType::kRoso;
+  c.gain = RosoGainChoice::kPaper;
   auto obs = make_observer(c);
   EXPECT_EQ(dynamic_cast<RosoObserver&>(*obs).gain(), paper_roso_gain());
-  c.type = "kalman";
-  EXPECT_THROW(make_observer(c), std::invalid_argument);
-  c.type = "roso";
-  c.gain = "best";
-  EXPECT_THROW(make_observer(c), std::invalid_argument);
-  c.gain = "lmi";
+  c.gain = RosoGainChoice::kLmi;
   c.lipschitz = 1.0;
   try {
     make_observer(c);

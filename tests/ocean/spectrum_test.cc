@@ -15,25 +15,6 @@ SeaSpec paper_sea() {
   return s;
 }
 
-TEST(SpectrumTest, ParsesTheScenarioNames) {
-  SpectrumType t;
-  EXPECT_TRUE(parse_spectrum("pierson-moskowitz", &t));
-  EXPECT_EQ(t, SpectrumType::kPiersonMoskowitz);
-  EXPECT_TRUE(parse_spectrum("jonswap", &t));
-  EXPECT_EQ(t, SpectrumType::kJonswap);
-  EXPECT_TRUE(parse_spectrum("none", &t));
-  EXPECT_EQ(t, SpectrumType::kNone);
-  EXPECT_FALSE(parse_spectrum("PM", &t));
-  PeriodConvention c;
-  EXPECT_TRUE(parse_period_convention("zero-crossing", &c));
-  EXPECT_EQ(c, PeriodConvention::kZeroCrossing);
-  EXPECT_TRUE(parse_period_convention("mean", &c));
-  EXPECT_EQ(c, PeriodConvention::kMean);
-  EXPECT_TRUE(parse_period_convention("peak", &c));
-  EXPECT_EQ(c, PeriodConvention::kPeak);
-  EXPECT_FALSE(parse_period_convention("modal", &c));
-}
-
 // The closed form 5/16 Hs^2 w0^4 w^-5 exp(-5/4 (w0/w)^4), whose constants
 // are the ITTC / Bretschneider A = 487 Hs^2 / T0^4, B = 1949 / T0^4
 // (reference Sec. 4) to the digits printed.

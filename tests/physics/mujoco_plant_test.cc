@@ -154,19 +154,14 @@ TEST(MujocoPlant, MissingNumericIsNamed) {
   }
 }
 
-TEST(MujocoPlant, BadIntegratorIsRejected) {
-  MujocoPlantConfig c = config();
-  c.integrator = "leapfrog";
-  EXPECT_THROW(MujocoPlant{c}, std::invalid_argument);
-}
-
 // A 20 s dive in waves, sampled every control period.
 std::vector<double> dive(std::shared_ptr<const ocean::WaveField> waves,
-                         const std::string& integrator = "euler", double timestep = 0.001) {
+                         MujocoIntegrator integrator = MujocoIntegrator::kEuler,
+                         double timestep = 0.001) {
   MujocoPlantConfig c = config();
   c.waves = std::move(waves);
-  c.integrator = integrator;
-  c.timestep = timestep;
+  c.step.integrator = integrator;
+  c.step.timestep = timestep;
   MujocoPlant plant(c);
   plant.reset(Vector4(0, 0, 1.0, 0));
   std::vector<double> trace;
@@ -199,6 +194,60 @@ TEST(MujocoPlant, TwoThreadsGiveTheSameTrajectoriesAsOneAfterTheOther) {
   EXPECT_EQ(registered_passive_models(), 0);
 }
 
+// Two mjData of one mjModel, each with its own hydrodynamics (two seas):
+// the dispatcher finds each simulation's loads by its mjData, so stepping
+// them interleaved gives each the trajectory it has alone.
+TEST(PassiveDispatch, SeveralDataOfOneModelEachGetTheirOwnHydrodynamics) {
+  ModelPtr m = load_mjcf(kModel);
+  const VehicleParams params = load_vehicle_params(m.get(), kModel);
+  ocean::SeaSpec a, b;
+  a.seed = 3;
+  b.seed = 4;
+  Hydrodynamics ha(params, std::make_shared<const ocean::WaveField>(a), 0.02);
+  Hydrodynamics hb(params, std::make_shared<const ocean::WaveField>(b), 0.02);
+  auto start = [&](mjData* d) {
+    write_pose(params, pose_from_state(Vector4(0, 0, 2.0, 0), 1.8), d);
+    mj_forward(m.get(), d);
+  };
+  auto run_alone = [&](Hydrodynamics* h) {
+    DataPtr d(mj_makeData(m.get()));
+    PassiveRegistration reg(d.get(), h);
+    h->reset();
+    start(d.get());
+    for (int i = 0; i < 300; ++i) mj_step(m.get(), d.get());
+    return std::vector<double>(d->qpos, d->qpos + m->nq);
+  };
+  const std::vector<double> alone_a = run_alone(&ha), alone_b = run_alone(&hb);
+  ASSERT_NE(alone_a, alone_b);  // the two seas load the hull differently
+  DataPtr da(mj_makeData(m.get())), db(mj_makeData(m.get()));
+  PassiveRegistration ra(da.get(), &ha), rb(db.get(), &hb);
+  EXPECT_EQ(registered_passive_models(), 2);
+  ha.reset();
+  hb.reset();
+  start(da.get());
+  start(db.get());
+  for (int i = 0; i < 300; ++i) {
+    mj_step(m.get(), da.get());
+    mj_step(m.get(), db.get());
+  }
+  EXPECT_EQ(std::vector<double>(da->qpos, da->qpos + m->nq), alone_a);
+  EXPECT_EQ(std::vector<double>(db->qpos, db->qpos + m->nq), alone_b);
+}
+
+// If something else in the process replaces mjcb_passive, the plant stops
+// with a reason instead of running without its hydrodynamics.
+TEST(PassiveDispatch, APlantStopsWhenTheDispatcherWasReplaced) {
+  MujocoPlant plant(config());
+  plant.reset(Vector4(0, 0, 2.0, 0));
+  ASSERT_TRUE(plant.advance(Vector2::Zero(), 0.1));
+  const mjfGeneric saved = mjcb_passive;
+  mjcb_passive = nullptr;
+  const bool ok = plant.advance(Vector2::Zero(), 0.1);
+  mjcb_passive = saved;
+  EXPECT_FALSE(ok);
+  EXPECT_NE(plant.failure().find("mjcb_passive"), std::string::npos) << plant.failure();
+}
+
 // Euler is the default: MuJoCo 2.2's Euler already integrates joint
 // damping implicitly, and the hydrodynamic forces come through the passive
 // callback, which the implicit integrator does not differentiate, so both
@@ -207,8 +256,10 @@ TEST(MujocoPlant, EulerAndImplicitIntegratorsAgree) {
   ocean::SeaSpec sea;
   sea.seed = 5;
   auto waves = std::make_shared<const ocean::WaveField>(sea);
-  const std::vector<double> euler = dive(waves, "euler"), implicit = dive(waves, "implicit");
-  const std::vector<double> rk4 = dive(waves, "rk4"), euler_fine = dive(waves, "euler", 0.0005);
+  const std::vector<double> euler = dive(waves, MujocoIntegrator::kEuler);
+  const std::vector<double> implicit = dive(waves, MujocoIntegrator::kImplicit);
+  const std::vector<double> rk4 = dive(waves, MujocoIntegrator::kRk4);
+  const std::vector<double> euler_fine = dive(waves, MujocoIntegrator::kEuler, 0.0005);
   ASSERT_EQ(euler.size(), implicit.size());
   auto max_state_diff = [](const std::vector<double>& a, const std::vector<double>& b) {
     double d = 0;

@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "src/sim/components.h"
 #include "src/sim/metrics.h"
 
 namespace auvdive {
@@ -16,8 +15,8 @@ Scenario paper_pid() {
 
 TEST(ClosedLoop, PidOnThePaperPlantSettlesAndHoldsEveryConstraint) {
   const Scenario s = paper_pid();
-  LoopParts parts = make_loop_parts(s, nullptr);
-  const LoopResult r = run_closed_loop(s, parts);
+  const RunModel model = build_run_model(s);
+  const LoopResult r = run_closed_loop(model);
   ASSERT_TRUE(r.ok) << r.status;
   ASSERT_EQ(r.rows.size(), 1001u);
   EXPECT_DOUBLE_EQ(r.rows.front().t, 0.0);
@@ -25,8 +24,8 @@ TEST(ClosedLoop, PidOnThePaperPlantSettlesAndHoldsEveryConstraint) {
   const Metrics m = compute_metrics(s, r.rows);
   EXPECT_EQ(m.constraint_violations, 0);
   EXPECT_LE(m.settling_time, 40.0);
-  EXPECT_LT(m.max_abs_pitch, s.constraints.pitch_limit);
-  EXPECT_LE(m.max_abs_bow_rate, s.constraints.fin_rate_limit * (1 + 1e-9));
+  EXPECT_LT(m.max_abs_pitch, s.constraints.outputs.pitch_limit);
+  EXPECT_LE(m.max_abs_bow_rate, s.constraints.actuator.rate_limit * (1 + 1e-9));
   for (const LogRow& row : r.rows) {
     if (row.t >= 40.0) {
       EXPECT_NEAR(row.x[kDepth], 3.5, 0.05) << "t = " << row.t;
@@ -40,8 +39,7 @@ TEST(ClosedLoop, SensorNoiseIsSeeded) {
   s.sensors.depth_noise_std = 0.05;
   auto run = [&](std::int64_t seed) {
     s.seed = seed;
-    LoopParts parts = make_loop_parts(s, nullptr);
-    return run_closed_loop(s, parts).rows;
+    return run_closed_loop(build_run_model(s)).rows;
   };
   const auto a = run(1), b = run(1), c = run(2);
   ASSERT_EQ(a.size(), b.size());
@@ -54,11 +52,107 @@ TEST(ClosedLoop, SensorNoiseIsSeeded) {
 }
 
 TEST(ClosedLoop, MeasurementDelay) {
-  Sensors delayed(0, 0, 2, 1);
+  Sensors delayed(SensorConfig{0, 0, 2}, 1);
   EXPECT_EQ(delayed.measure(Vector4(0, 0, 1, 0))[0], 1.0);  // held until filled
   EXPECT_EQ(delayed.measure(Vector4(0, 0, 2, 0))[0], 1.0);
   EXPECT_EQ(delayed.measure(Vector4(0, 0, 3, 0))[0], 1.0);
   EXPECT_EQ(delayed.measure(Vector4(0, 0, 4, 0))[0], 2.0);
+}
+
+// Stepping with commands from outside gives the same trajectory as the
+// built-in controller when the commands are the ones it produced: the
+// loop adds nothing of its own between a command and the plant.
+void expect_step_u_reproduces_step(const Scenario& s) {
+  const RunModel model = build_run_model(s);
+  const LoopResult reference = run_closed_loop(model);
+  ASSERT_TRUE(reference.ok) << reference.status;
+  ClosedLoop loop(model);
+  loop.reset();
+  for (const LogRow& row : reference.rows) loop.step(row.u_cmd);
+  const std::vector<LogRow>& rows = loop.rows();
+  ASSERT_EQ(rows.size(), reference.rows.size());
+  EXPECT_FALSE(loop.running());
+  EXPECT_TRUE(loop.ok()) << loop.status();
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const LogRow &a = rows[k], &b = reference.rows[k];
+    ASSERT_EQ(a.t, b.t);
+    EXPECT_EQ(a.x, b.x) << "t = " << a.t;
+    EXPECT_EQ(a.x_hat, b.x_hat) << "t = " << a.t;
+    EXPECT_EQ(a.y, b.y) << "t = " << a.t;
+    EXPECT_EQ(a.u_cmd, b.u_cmd) << "t = " << a.t;
+    EXPECT_EQ(a.fins, b.fins) << "t = " << a.t;
+    EXPECT_EQ(a.u_applied, b.u_applied) << "t = " << a.t;
+    EXPECT_EQ(a.wave, b.wave) << "t = " << a.t;
+    EXPECT_EQ(a.ref, b.ref) << "t = " << a.t;
+    EXPECT_EQ(a.status, SolveStatus::kExternal);
+  }
+}
+
+TEST(ClosedLoop, StepWithOutsideCommandsReproducesTheBuiltInControllerPaperPlant) {
+  Scenario s = parse_scenario(
+      "name: t\nduration: 30\nplant: {type: paper}\ncontroller: {type: pc-nmol}\n"
+      "observer: {type: roso}\nsensors: {depth_noise_std: 0.01}\n"
+      "waves: {spectrum: pierson-moskowitz}\n",
+      "test.yaml");
+  expect_step_u_reproduces_step(s);
+}
+
+TEST(ClosedLoop, StepWithOutsideCommandsReproducesTheBuiltInControllerMujocoPlant) {
+  Scenario s = parse_scenario(
+      "name: t\nduration: 10\nplant: {type: mujoco}\ncontroller: {type: pid}\n"
+      "observer: {type: roso}\nwaves: {spectrum: pierson-moskowitz}\n",
+      std::string(AUVDIVE_SOURCE_DIR) + "/scenarios/test.yaml");
+  expect_step_u_reproduces_step(s);
+}
+
+TEST(ClosedLoop, ResetRestartsTheSameRunAndTheSeedChangesOnlyTheNoise) {
+  Scenario s = paper_pid();
+  s.duration = 5;
+  s.sensors.depth_noise_std = 0.02;
+  const RunModel model = build_run_model(s);
+  ClosedLoop loop(model);
+  auto run = [&](std::uint64_t seed) {
+    loop.reset(seed);
+    while (loop.step()) {
+    }
+    return loop.rows();
+  };
+  const auto a = run(7), b = run(7), c = run(8);
+  ASSERT_EQ(a.size(), 51u);
+  ASSERT_EQ(b.size(), a.size());
+  EXPECT_EQ(a.back().x, b.back().x);
+  EXPECT_NE(a.back().y, c.back().y);
+  EXPECT_EQ(a.front().x, c.front().x);  // same initial state, different noise
+}
+
+// The plant reports what its servos were driven with; the observers and the
+// controller's rate bounds get exactly that (the loop no longer re-models
+// the servos).
+TEST(ClosedLoop, AppliedInputIsTheSlewLimitedCommand) {
+  Scenario s = paper_pid();
+  s.duration = 2;
+  const RunModel model = build_run_model(s);
+  ClosedLoop loop(model);
+  loop.reset();
+  const double max_move = s.constraints.actuator.rate_limit * model.period;
+  loop.step(Vector2(0.5, -0.5));  // far beyond one period's move
+  const Vector2 u = loop.current().u_applied;
+  EXPECT_NEAR(u[kBow], max_move, 1e-15);
+  EXPECT_NEAR(u[kStern], -max_move, 1e-15);
+  EXPECT_EQ(loop.plant().applied_input(), u);
+}
+
+TEST(ClosedLoop, ANonFiniteOutsideCommandStopsTheLoopWithARow) {
+  Scenario s = paper_pid();
+  const RunModel model = build_run_model(s);
+  ClosedLoop loop(model);
+  loop.reset();
+  EXPECT_TRUE(loop.step(Vector2(0.0, 0.0)));
+  EXPECT_FALSE(loop.step(Vector2(std::nan(""), 0.0)));
+  EXPECT_FALSE(loop.ok());
+  EXPECT_NE(loop.status().find("non-finite"), std::string::npos) << loop.status();
+  EXPECT_EQ(loop.rows().size(), 2u);
+  EXPECT_FALSE(loop.step());  // stays stopped
 }
 
 }  // namespace

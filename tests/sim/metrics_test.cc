@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
 
 namespace auvdive {
 namespace {
@@ -59,6 +62,34 @@ TEST(Metrics, Quantiles) {
   EXPECT_DOUBLE_EQ(quantile({3, 1, 2}, 0.5), 2.0);
   EXPECT_DOUBLE_EQ(quantile({0, 10}, 0.99), 9.9);
   EXPECT_TRUE(std::isnan(quantile({}, 0.5)));
+}
+
+// README's Metrics table is the metric table's text, row for row.
+TEST(MetricsTest, ReadmeListsEveryMetricOfTheTable) {
+  std::ifstream in(std::string(AUVDIVE_SOURCE_DIR) + "/README.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_NE(ss.str().find(metrics_markdown_table()), std::string::npos)
+      << "README.md's Metrics table differs from metric_table(); it should read:\n"
+      << metrics_markdown_table();
+}
+
+// Every metric of the table has a value and a unique key; counts are
+// counts and reals are reals.
+TEST(MetricsTest, TableCoversTheMetricsOnce) {
+  std::set<std::string> keys;
+  for (const MetricInfo& m : metric_table()) {
+    EXPECT_TRUE(keys.insert(m.key).second) << m.key;
+    EXPECT_NE(m.real == nullptr, m.count == nullptr) << m.key;
+    if (m.count) EXPECT_STREQ(m.unit, "") << m.key;
+  }
+  Metrics x;
+  x.depth_rmse_settled = 0.25;
+  x.violations_pitch = 3;
+  for (const MetricInfo& m : metric_table()) {
+    if (std::string(m.key) == "depth_rmse_settled") EXPECT_EQ(metric_value(m, x), 0.25);
+    if (std::string(m.key) == "violations.pitch") EXPECT_EQ(metric_value(m, x), 3.0);
+  }
 }
 
 }  // namespace

@@ -48,7 +48,7 @@ TEST(MujocoClosedLoop, CalmWaterSettlesWithin5cmBy40sInsideThePitchBound) {
   ASSERT_TRUE(r.ok) << r.status;
   ASSERT_EQ(r.loop.rows.size(), 1001u);
   for (const LogRow& row : r.loop.rows) {
-    EXPECT_LT(std::abs(row.x[kPitch]), s.constraints.pitch_limit) << "t = " << row.t;
+    EXPECT_LT(std::abs(row.x[kPitch]), s.constraints.outputs.pitch_limit) << "t = " << row.t;
     if (row.t >= 40.0) {
       EXPECT_NEAR(row.x[kDepth], 3.5, 0.05) << "t = " << row.t;
     }
@@ -68,12 +68,12 @@ TEST(MujocoClosedLoop, SeaState3CompletesWithTheElevatorsInsideTheirLimits) {
   const RunOutcome r = run_quiet(s);
   ASSERT_TRUE(r.ok) << r.status;
   ASSERT_EQ(r.loop.rows.size(), 1001u);
-  EXPECT_LE(r.metrics.max_abs_bow, s.constraints.bow_limit + 1e-9);
-  EXPECT_LE(r.metrics.max_abs_stern, s.constraints.stern_limit + 1e-9);
+  EXPECT_LE(r.metrics.max_abs_bow, s.constraints.actuator.bow_limit + 1e-9);
+  EXPECT_LE(r.metrics.max_abs_stern, s.constraints.actuator.stern_limit + 1e-9);
   EXPECT_EQ(r.metrics.violations_fins, 0);
   EXPECT_EQ(r.metrics.violations_rate, 0);
-  EXPECT_LE(r.metrics.max_abs_bow_rate, s.constraints.fin_rate_limit * 1.001);
-  EXPECT_LE(r.metrics.max_abs_stern_rate, s.constraints.fin_rate_limit * 1.001);
+  EXPECT_LE(r.metrics.max_abs_bow_rate, s.constraints.actuator.rate_limit * 1.001);
+  EXPECT_LE(r.metrics.max_abs_stern_rate, s.constraints.actuator.rate_limit * 1.001);
   EXPECT_EQ(r.metrics.violations_depth, 0);
   EXPECT_GT(r.metrics.depth_rmse_settled, 0.05);  // the waves are felt
   EXPECT_LT(r.metrics.depth_rmse_settled, 0.5);

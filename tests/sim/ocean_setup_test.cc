@@ -22,15 +22,15 @@ Scenario paper_sea_scenario() {
       "sea.yaml");
 }
 
+// The waves.* keys land in the sea specification the ocean module builds
+// from (one struct, no copying field by field).
 TEST(OceanSetupTest, SeaSpecFollowsTheScenario) {
-  Scenario s = paper_sea_scenario();
-  s.waves.spectrum = "jonswap";
-  s.waves.period_convention = "zero-crossing";
-  s.waves.jonswap_gamma = 2.0;
-  s.waves.components = 100;
-  s.waves.omega_min = 0.2;
-  s.waves.omega_max = 2.0;
-  const ocean::SeaSpec spec = sea_spec_from(s);
+  const Scenario s = parse_scenario(
+      "waves:\n  spectrum: jonswap\n  period_convention: zero-crossing\n  jonswap_gamma: 2\n"
+      "  components: 100\n  omega_min: 0.2\n  omega_max: 2\n  significant_height: 0.88\n"
+      "  peak_period: 7.5\n  encounter_angle_deg: 45\n  seed: 9\n",
+      "sea.yaml");
+  const ocean::SeaSpec& spec = s.waves.sea;
   EXPECT_EQ(spec.spectrum, ocean::SpectrumType::kJonswap);
   EXPECT_EQ(spec.convention, ocean::PeriodConvention::kZeroCrossing);
   EXPECT_EQ(spec.significant_height, 0.88);
@@ -41,17 +41,16 @@ TEST(OceanSetupTest, SeaSpecFollowsTheScenario) {
   EXPECT_EQ(spec.omega_min, 0.2);
   EXPECT_EQ(spec.omega_max, 2.0);
   EXPECT_EQ(spec.seed, 9u);
-  s.waves.spectrum = "bretschneider";
-  EXPECT_THROW(sea_spec_from(s), ScenarioError);
+  EXPECT_THROW(parse_scenario("waves: {spectrum: bretschneider}\n", "sea.yaml"), ScenarioError);
 }
 
 TEST(OceanSetupTest, CalmWhenTheSpectrumIsNone) {
   Scenario s = paper_sea_scenario();
-  s.waves.spectrum = "none";
+  s.waves.sea.spectrum = ocean::SpectrumType::kNone;
   const auto waves = make_wave_field(s);
   EXPECT_TRUE(waves->is_calm());
   EXPECT_FALSE(paper_plant_wave_load(s, waves));  // no load function at all
-  s.waves.spectrum = "pierson-moskowitz";
+  s.waves.sea.spectrum = ocean::SpectrumType::kPiersonMoskowitz;
   EXPECT_EQ(make_wave_field(s)->components().size(), 271u);
 }
 

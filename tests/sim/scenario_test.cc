@@ -21,11 +21,11 @@ std::string error_of(const std::string& yaml, const std::vector<Override>& o = {
 TEST(Scenario, DefaultsAndDegrees) {
   const Scenario s =
       parse_scenario("constraints: {bow_limit_deg: 20, fin_rate_limit_deg_s: 4}", "test.yaml");
-  EXPECT_NEAR(s.constraints.bow_limit, 20 * kDeg, 1e-15);
-  EXPECT_NEAR(s.constraints.fin_rate_limit, 4 * kDeg, 1e-15);
-  EXPECT_NEAR(s.constraints.stern_limit, 25 * kDeg, 1e-15);  // default
+  EXPECT_NEAR(s.constraints.actuator.bow_limit, 20 * kDeg, 1e-15);
+  EXPECT_NEAR(s.constraints.actuator.rate_limit, 4 * kDeg, 1e-15);
+  EXPECT_NEAR(s.constraints.actuator.stern_limit, 25 * kDeg, 1e-15);  // default
   EXPECT_EQ(s.duration, 100.0);
-  EXPECT_EQ(s.depth_ref(50.0), 3.5);
+  EXPECT_EQ(s.reference.depth_at(50.0), 3.5);
 }
 
 TEST(Scenario, UnknownKeyIsNamedWithItsPath) {
@@ -69,10 +69,10 @@ TEST(Scenario, OverridesNestedKeys) {
        parse_override("reference.depth=[[0, 1], [10, 2.5]]"),
        parse_override("constraints.pitch_limit_deg=4")});
   EXPECT_EQ(s.controller.pid.depth_kp, 0.3);
-  EXPECT_EQ(s.waves.seed, 42);
-  EXPECT_NEAR(s.constraints.pitch_limit, 4 * kDeg, 1e-15);
-  EXPECT_NEAR(s.depth_ref(5.0), 1.75, 1e-12);
-  EXPECT_EQ(s.depth_ref(20.0), 2.5);
+  EXPECT_EQ(s.waves.sea.seed, 42u);
+  EXPECT_NEAR(s.constraints.outputs.pitch_limit, 4 * kDeg, 1e-15);
+  EXPECT_NEAR(s.reference.depth_at(5.0), 1.75, 1e-12);
+  EXPECT_EQ(s.reference.depth_at(20.0), 2.5);
 }
 
 TEST(Scenario, OverrideErrorsNameTheKey) {
@@ -94,12 +94,84 @@ TEST(Scenario, ResolvedYamlRoundTrips) {
   EXPECT_EQ(scenario_to_yaml(b), yaml);
   EXPECT_NE(yaml.find("bow_limit_deg: 30\n"), std::string::npos) << yaml;
   EXPECT_EQ(b.reference.depth.size(), 2u);
-  EXPECT_EQ(b.waves.spectrum, "jonswap");
+  EXPECT_EQ(b.waves.sea.spectrum, ocean::SpectrumType::kJonswap);
   EXPECT_NEAR(b.reference.pitch, 1 * kDeg, 1e-15);
 }
 
 TEST(Scenario, PaperPlantNeedsTheModelsSamplePeriod) {
   EXPECT_NE(error_of("controller: {period: 0.05}").find("controller.period"), std::string::npos);
+}
+
+// Every choice key is an enum once read: the names convert both ways
+// through the one key table, and a bad name lists the allowed ones.
+TEST(ScenarioTest, ChoicesBecomeEnumsAndBackToTheirNames) {
+  const Scenario s = parse_scenario(
+      "plant: {type: mujoco, integrator: rk4}\ncontroller: {type: npc, qp_solver: hildreth, "
+      "linearization: quasi-lpv, prediction_model: linear}\nobserver: {type: foso, gain: paper}\n"
+      "waves: {spectrum: jonswap, period_convention: mean, load_mapping: paper}\n"
+      "render: {camera: below}\n",
+      "e.yaml");
+  EXPECT_EQ(s.plant.type, PlantType::kMujoco);
+  EXPECT_EQ(s.plant.mujoco.integrator, physics::MujocoIntegrator::kRk4);
+  EXPECT_EQ(s.controller.type, ControllerType::kNpc);
+  EXPECT_EQ(s.controller.predictive.qp_solver, QpBackend::kHildreth);
+  EXPECT_EQ(s.controller.predictive.linearization, Linearization::kQuasiLpv);
+  EXPECT_EQ(s.controller.prediction_model, PredictionModel::kLinear);
+  EXPECT_EQ(s.observer.type, ObserverType::kFoso);
+  EXPECT_EQ(s.observer.design.gain, RosoGainChoice::kPaper);
+  EXPECT_EQ(s.waves.sea.spectrum, ocean::SpectrumType::kJonswap);
+  EXPECT_EQ(s.waves.sea.convention, ocean::PeriodConvention::kMean);
+  EXPECT_EQ(s.waves.load_mapping, WaveLoadMapping::kPaper);
+  EXPECT_EQ(s.render.camera, RenderCamera::kBelow);
+  EXPECT_EQ(choice_name("controller.type", s.controller.type), "npc");
+  EXPECT_EQ(choice_name("waves.spectrum", s.waves.sea.spectrum), "jonswap");
+  EXPECT_EQ(choice_name("duration", 0), "");  // not a choice key
+  // the resolved text reads back to the same enums
+  const Scenario back = parse_scenario(scenario_to_yaml(s), "back.yaml");
+  EXPECT_EQ(scenario_to_yaml(back), scenario_to_yaml(s));
+  EXPECT_EQ(back.controller.predictive.linearization, Linearization::kQuasiLpv);
+  try {
+    parse_scenario("controller: {qp_solver: osqp}\n", "e.yaml");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("controller.qp_solver"), std::string::npos) << m;
+    EXPECT_NE(m.find("'active-set' 'hildreth'"), std::string::npos) << m;
+  }
+}
+
+// A component's default is written once, in its configuration struct; the
+// scenario holds those structs, so its defaults are theirs.
+TEST(ScenarioTest, DefaultsAreTheComponentsOwn) {
+  const Scenario s;
+  EXPECT_EQ(s.controller.predictive.horizon.horizon, HorizonSpec{}.horizon);
+  EXPECT_EQ(s.controller.predictive.horizon.input_weight, HorizonSpec{}.input_weight);
+  EXPECT_EQ(s.controller.predictive.hildreth_max_iterations,
+            PcNmolConfig{}.hildreth_max_iterations);
+  EXPECT_EQ(s.controller.npc.max_iterations, NpcConfig{}.max_iterations);
+  EXPECT_EQ(s.controller.pid.depth_kp, PidConfig{}.depth_kp);
+  EXPECT_EQ(s.constraints.actuator.stern_limit, ActuatorLimits{}.stern_limit);
+  EXPECT_EQ(s.plant.mujoco.timestep, physics::MujocoStepSettings{}.timestep);
+  EXPECT_EQ(s.perturb.drag, physics::VehiclePerturbation{}.drag);
+  EXPECT_EQ(s.waves.sea.components, ocean::SeaSpec{}.components);
+}
+
+// Sweeps set drawn values on a resolved scenario directly; that must equal
+// parsing the text with the same overrides.
+TEST(ScenarioTest, WithOverridesEqualsParsingTheOverriddenText) {
+  const Scenario base = parse_scenario("controller: {type: pid}\n", "b.yaml");
+  const std::vector<Override> sets = {{"controller.type", "pc-nmol"},
+                                      {"waves.encounter_angle_deg", "30"},
+                                      {"reference.depth", "[[0, 1], [10, 2]]"},
+                                      {"sensors.depth_noise_std", "0.02"}};
+  const Scenario a = with_overrides(base, sets, "b.yaml");
+  const Scenario b = parse_scenario(scenario_to_yaml(base), "b.yaml", sets);
+  EXPECT_EQ(scenario_to_yaml(a), scenario_to_yaml(b));
+  EXPECT_EQ(a.controller.type, ControllerType::kPcNmol);
+  EXPECT_THROW(with_overrides(base, {{"controller.typo", "pid"}}, "b.yaml"), ScenarioError);
+  EXPECT_THROW(with_overrides(base, {{"controller.period", "0.05"}, {"controller.type", "npc"}},
+                              "b.yaml"),
+               ScenarioError);  // validated like a file
 }
 
 }  // namespace

@@ -5,7 +5,8 @@
 
 #include <cmath>
 
-#include "src/sim/mujoco_setup.h"
+#include "src/physics/mujoco_plant.h"
+#include "src/sim/run_model.h"
 #include "src/sim/run.h"
 #include "src/sim/sweep.h"
 
@@ -62,9 +63,8 @@ TEST(Perturbation, MoreMassSinksAndMoreBuoyancyLiftsByNewtonsLaw) {
   // the extra weight and the heave mass it accelerates, from the models as
   // the plant loads them (body masses, heave armature = added mass)
   auto heave_numbers = [](const Scenario& s, double* mass, double* added) {
-    auto plant = make_mujoco_plant(s, nullptr);
-    const auto* mj = dynamic_cast<const physics::MujocoPlant*>(plant.get());
-    ASSERT_NE(mj, nullptr);
+    const physics::MujocoPlant plant(build_run_model(s).mujoco_plant);
+    const physics::MujocoPlant* mj = &plant;
     *mass = 0;
     for (int b = 1; b < mj->model()->nbody; ++b) *mass += mj->model()->body_mass[b];
     *added = mj->params().added_mass_heave;

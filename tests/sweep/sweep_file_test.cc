@@ -173,15 +173,15 @@ TEST(SweepDraws, GridPointsOfADrawShareTheirDrawsAndSeeds) {
     EXPECT_EQ(pid.draw, d);
     EXPECT_EQ(pid.point, 0);
     EXPECT_EQ(nmol.point, 1);
-    EXPECT_EQ(pid.scenario.controller.type, "pid");
-    EXPECT_EQ(nmol.scenario.controller.type, "pc-nmol");
+    EXPECT_EQ(pid.scenario.controller.type, ControllerType::kPid);
+    EXPECT_EQ(nmol.scenario.controller.type, ControllerType::kPcNmol);
     EXPECT_EQ(pid.seed, nmol.seed);
     EXPECT_EQ(pid.scenario.seed, nmol.scenario.seed);
-    EXPECT_EQ(pid.scenario.waves.seed, nmol.scenario.waves.seed);
+    EXPECT_EQ(pid.scenario.waves.sea.seed, nmol.scenario.waves.sea.seed);
     EXPECT_EQ(pid.scenario.sensors.depth_noise_std, nmol.scenario.sensors.depth_noise_std);
     EXPECT_EQ(pid.scenario.vehicle.speed, nmol.scenario.vehicle.speed);
     EXPECT_EQ(pid.scenario.metrics.settling_band, 0.1);  // the fixed value
-    EXPECT_NE(pid.scenario.seed, pid.scenario.waves.seed);
+    EXPECT_NE(static_cast<std::uint64_t>(pid.scenario.seed), pid.scenario.waves.sea.seed);
   }
   // distinct draws, distinct seeds
   EXPECT_NE(make_sweep_run(sw, 0).scenario.seed, make_sweep_run(sw, 2).scenario.seed);
@@ -200,7 +200,7 @@ TEST(SweepDraws, TheFirstGridKeyVariesSlowest) {
       {"pid", 0}, {"pid", 1}, {"pid", 2}, {"pc-nmol", 0}, {"pc-nmol", 1}, {"pc-nmol", 2}};
   for (long i = 0; i < 6; ++i) {
     const SweepRun r = make_sweep_run(sw, i);
-    EXPECT_EQ(r.scenario.controller.type, expect[i].first) << i;
+    EXPECT_EQ(choice_name("controller.type", r.scenario.controller.type), expect[i].first) << i;
     EXPECT_EQ(r.scenario.sensors.delay_steps, expect[i].second) << i;
   }
 }
@@ -267,7 +267,7 @@ TEST(SweepDraws, ListedSeedsAreNotDerived) {
   std::set<std::int64_t> scenario_seeds;
   for (long i = 0; i < 3; ++i) {
     const SweepRun r = make_sweep_run(sw, i);
-    EXPECT_EQ(r.scenario.waves.seed, 42);
+    EXPECT_EQ(r.scenario.waves.sea.seed, 42u);
     scenario_seeds.insert(r.scenario.seed);
   }
   EXPECT_EQ(scenario_seeds.size(), 3u);
