@@ -148,8 +148,7 @@ struct NpcCallbacks {
   }
 };
 
-NpcController::NpcController(NpcConfig config)
-    : cfg_(std::move(config)), spec_(cfg_.horizon) {
+NpcController::NpcController(NpcConfig config) : cfg_(std::move(config)), spec_(cfg_.horizon) {
   // Validate everything a step relies on.
   validate_horizon(spec_);
   validate_prediction_settings("npc", cfg_.model, spec_.period, cfg_.soft_penalty);

@@ -69,9 +69,9 @@ class opt;
 namespace auvdive {
 
 struct NpcConfig {
-  DiveModel model;             // prediction model f (Ts must equal horizon.period)
-  HorizonSpec horizon;         // Np, Nu, weights, bounds, period
-  double soft_penalty = 1e4;   // exact L1 penalty per m or rad of output violation
+  DiveModel model;            // prediction model f (Ts must equal horizon.period)
+  HorizonSpec horizon;        // Np, Nu, weights, bounds, period
+  double soft_penalty = 1e4;  // exact L1 penalty per m or rad of output violation
 
   int max_iterations = 50;  // NLopt maxeval per program
   double max_time = 0.05;   // NLopt maxtime per program [s]; 0: no limit

@@ -217,10 +217,9 @@ int waves_command(const WavesArgs& a) {
   std::printf(
       "%s: %s sea, Hs %.2f m (realized %.3f m), T0 %.2f s (realized %.2f s), %zu "
       "components over %.2f-%.2f rad/s\n",
-      s.name.c_str(), spectrum.c_str(), spec.significant_height,
-      j["hs_estimate"].get<double>(), target.peak_period(),
-      realized_peak > 0 ? 2 * M_PI / realized_peak : 0.0, waves->components().size(),
-      spec.omega_min, spec.omega_max);
+      s.name.c_str(), spectrum.c_str(), spec.significant_height, j["hs_estimate"].get<double>(),
+      target.peak_period(), realized_peak > 0 ? 2 * M_PI / realized_peak : 0.0,
+      waves->components().size(), spec.omega_min, spec.omega_max);
   std::printf("  at %.2f m depth, %.3f m/s: heave force std %.0f N, pitch moment std %.0f N m\n",
               depth, speed, j["heave_force_std"].get<double>(),
               j["pitch_moment_std"].get<double>());

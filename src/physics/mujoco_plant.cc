@@ -145,8 +145,9 @@ Vector2 MujocoPlant::wave_load() const {
 bool MujocoPlant::step(const Vector2& u_cmd) {
   if (!failure_.empty()) return false;
   if (registration_ && !passive_dispatcher_installed()) {
-    failure_ = "mjcb_passive no longer points at auvdive's dispatcher (something in the process "
-               "replaced it): the hydrodynamics would be skipped";
+    failure_ =
+        "mjcb_passive no longer points at auvdive's dispatcher (something in the process "
+        "replaced it): the hydrodynamics would be skipped";
     return false;
   }
   const mjModel* m = model_.get();

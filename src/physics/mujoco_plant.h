@@ -57,7 +57,7 @@ struct MujocoPlantConfig {
   std::string model_path;
   double speed = 1.832;  // surge speed the thruster holds [m/s]
   MujocoStepSettings step;
-  ActuatorLimits limits;             // servo deflection and slew limits
+  ActuatorLimits limits;  // servo deflection and slew limits
   VehiclePerturbation perturb;
   std::shared_ptr<const ocean::WaveField> waves;  // null: calm water
   double wave_scale = 1.0;    // multiplies the waves' kinematics (and so their loads)

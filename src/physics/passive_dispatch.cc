@@ -72,7 +72,9 @@ int registered_passive_models() {
   return static_cast<int>(r.by_data.size());
 }
 
-bool passive_dispatcher_installed() { return mjcb_passive == dispatch; }
+bool passive_dispatcher_installed() {
+  return mjcb_passive == dispatch;
+}
 
 void install_quiet_mujoco_warnings() {
   static std::once_flag once;

@@ -9,10 +9,10 @@
 #include <regex>
 #include <stdexcept>
 
+#include "controllers/dive_model/units.h"
 #include "src/render/frame_renderer.h"
 #include "src/render/png_writer.h"
 #include "src/render/render_run.h"
-#include "controllers/dive_model/units.h"
 #include "src/render/video_encoder.h"
 #include "src/sim/progress.h"
 

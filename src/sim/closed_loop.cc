@@ -78,7 +78,9 @@ ClosedLoop::ClosedLoop(const RunModel& model)
 
 ClosedLoop::~ClosedLoop() = default;
 
-void ClosedLoop::reset() { reset(static_cast<std::uint64_t>(model_.scenario.seed)); }
+void ClosedLoop::reset() {
+  reset(static_cast<std::uint64_t>(model_.scenario.seed));
+}
 
 void ClosedLoop::reset(std::uint64_t seed) {
   sensors_ = std::make_unique<Sensors>(model_.sensors, seed);

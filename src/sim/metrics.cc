@@ -160,8 +160,8 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
 
 void set_wall_time(Metrics* m, double wall_time_s) {
   m->wall_time_s = wall_time_s;
-  m->realtime_factor = wall_time_s > 0 ? m->simulated_time / wall_time_s
-                                       : std::numeric_limits<double>::quiet_NaN();
+  m->realtime_factor =
+      wall_time_s > 0 ? m->simulated_time / wall_time_s : std::numeric_limits<double>::quiet_NaN();
 }
 
 const std::vector<MetricInfo>& metric_table() {
@@ -192,8 +192,7 @@ const std::vector<MetricInfo>& metric_table() {
       {"max_abs_bow_rate", "rad/s", true, true, "max_abs_bow_rate_deg_s",
        "largest bow elevator rate, by differences over a control period", &M::max_abs_bow_rate},
       {"max_abs_stern_rate", "rad/s", true, true, "max_abs_stern_rate_deg_s",
-       "largest stern elevator rate, by differences over a control period",
-       &M::max_abs_stern_rate},
+       "largest stern elevator rate, by differences over a control period", &M::max_abs_stern_rate},
       {"bow_travel", "rad", true, true, "", "total bow elevator travel", &M::bow_travel},
       {"stern_travel", "rad", true, true, "", "total stern elevator travel", &M::stern_travel},
       {"bow_rate_rms", "rad/s", true, true, "", "RMS bow elevator rate", &M::bow_rate_rms},
@@ -208,8 +207,7 @@ const std::vector<MetricInfo>& metric_table() {
       {"violations.fins", "", true, false, "max_fin_violations",
        "control periods with an elevator beyond its limit", nullptr, &M::violations_fins},
       {"violations.rate", "", true, false, "max_rate_violations",
-       "control periods with an elevator rate beyond the rate limit", nullptr,
-       &M::violations_rate},
+       "control periods with an elevator rate beyond the rate limit", nullptr, &M::violations_rate},
       {"violations.pitch", "", true, false, "max_pitch_violations",
        "control periods with abs(pitch) beyond the pitch limit", nullptr, &M::violations_pitch},
       {"violations.depth", "", true, false, "max_depth_violations",

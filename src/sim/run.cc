@@ -40,7 +40,9 @@ namespace {
 using nlohmann::json;
 
 // NaN has no JSON form: write null
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json number(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
 
 // j[key] for a dotted key ("violations.fins" nests).
 json& at_path(json& j, const std::string& key) {
@@ -48,7 +50,9 @@ json& at_path(json& j, const std::string& key) {
   return dot == std::string::npos ? j[key] : at_path(j[key.substr(0, dot)], key.substr(dot + 1));
 }
 
-std::string observer_name(ObserverType t) { return choice_name("observer.type", t); }
+std::string observer_name(ObserverType t) {
+  return choice_name("observer.type", t);
+}
 
 }  // namespace
 

@@ -18,9 +18,7 @@ RunModel build_run_model(const Scenario& s) {
   m.steps = std::lround(s.duration / m.period);
   m.x0 = Vector4(s.initial.heave_vel, s.initial.pitch_rate, s.initial.depth, s.initial.pitch);
   m.waves = make_wave_field(s);
-  m.reference = [ref = s.reference](double t) {
-    return Vector2(ref.depth_at(t), ref.pitch);
-  };
+  m.reference = [ref = s.reference](double t) { return Vector2(ref.depth_at(t), ref.pitch); };
 
   // the controllers' and observers' model
   DiveModel design = paper_model();

@@ -25,9 +25,9 @@ struct LoopSizes {
 struct RunModel {
   Scenario scenario;  // resolved (names, files, labels, metrics settings)
   LoopSizes sizes;
-  double period = 0.1;  // control period Ts [s]
-  long steps = 0;       // control periods in the duration (rows = steps + 1)
-  Vector4 x0 = Vector4::Zero();                   // true initial state
+  double period = 0.1;           // control period Ts [s]
+  long steps = 0;                // control periods in the duration (rows = steps + 1)
+  Vector4 x0 = Vector4::Zero();  // true initial state
   std::shared_ptr<const ocean::WaveField> waves;  // one realization, shared read-only
   ReferenceFn reference;                          // [depth_ref, pitch_ref](t)
 
@@ -36,8 +36,8 @@ struct RunModel {
   PaperPlantConfig paper_plant;
   physics::MujocoPlantConfig mujoco_plant;
   SensorConfig sensors;
-  ObserverConfig observer;                        // type kTruth: the plant's state
-  std::optional<ObserverConfig> compare_observer; // fed the same data (observer.compare)
+  ObserverConfig observer;                         // type kTruth: the plant's state
+  std::optional<ObserverConfig> compare_observer;  // fed the same data (observer.compare)
   ControllerType controller = ControllerType::kPid;
   PidConfig pid;
   PcNmolConfig pc_nmol;

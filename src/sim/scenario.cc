@@ -113,23 +113,29 @@ const std::vector<Field>& schema() {
                              {{"pid", ControllerType::kPid},
                               {"pc-nmol", ControllerType::kPcNmol},
                               {"npc", ControllerType::kNpc}}),
-      real("controller.period", AUVDIVE_REF(controller.predictive.horizon.period), 0.001, 10.0, "s"),
+      real("controller.period", AUVDIVE_REF(controller.predictive.horizon.period), 0.001, 10.0,
+           "s"),
       integer("controller.horizon", AUVDIVE_REF(controller.predictive.horizon.horizon), 1, 500),
-      integer("controller.control_horizon", AUVDIVE_REF(controller.predictive.horizon.control_horizon), 1, 50),
-      real("controller.output_weight", AUVDIVE_REF(controller.predictive.horizon.output_weight), 0.0, 1e9, "", true),
-      real("controller.input_weight", AUVDIVE_REF(controller.predictive.horizon.input_weight), 0.0, 1e9, "", true),
-      choice<QpBackend>("controller.qp_solver", AUVDIVE_REF(controller.predictive.qp_solver),
-                        {{"active-set", QpBackend::kActiveSet}, {"hildreth", QpBackend::kHildreth}}),
+      integer("controller.control_horizon",
+              AUVDIVE_REF(controller.predictive.horizon.control_horizon), 1, 50),
+      real("controller.output_weight", AUVDIVE_REF(controller.predictive.horizon.output_weight),
+           0.0, 1e9, "", true),
+      real("controller.input_weight", AUVDIVE_REF(controller.predictive.horizon.input_weight), 0.0,
+           1e9, "", true),
+      choice<QpBackend>(
+          "controller.qp_solver", AUVDIVE_REF(controller.predictive.qp_solver),
+          {{"active-set", QpBackend::kActiveSet}, {"hildreth", QpBackend::kHildreth}}),
       choice<Linearization>("controller.linearization",
                             AUVDIVE_REF(controller.predictive.linearization),
                             {{"paper", Linearization::kPaper},
                              {"taylor", Linearization::kTaylor},
                              {"quasi-lpv", Linearization::kQuasiLpv}}),
-      integer("controller.hildreth_max_iterations", AUVDIVE_REF(controller.predictive.hildreth_max_iterations),
-              1, 1000000),
-      real("controller.hildreth_tolerance", AUVDIVE_REF(controller.predictive.hildreth_tolerance), 0.0, 1.0,
+      integer("controller.hildreth_max_iterations",
+              AUVDIVE_REF(controller.predictive.hildreth_max_iterations), 1, 1000000),
+      real("controller.hildreth_tolerance", AUVDIVE_REF(controller.predictive.hildreth_tolerance),
+           0.0, 1.0, "", true),
+      real("controller.soft_penalty", AUVDIVE_REF(controller.predictive.soft_penalty), 0.0, 1e12,
            "", true),
-      real("controller.soft_penalty", AUVDIVE_REF(controller.predictive.soft_penalty), 0.0, 1e12, "", true),
       real("controller.pitch_backoff_deg", AUVDIVE_REF(controller.pitch_backoff), 0.0, 90, "deg"),
       choice<PredictionModel>(
           "controller.prediction_model", AUVDIVE_REF(controller.prediction_model),
@@ -154,10 +160,14 @@ const std::vector<Field>& schema() {
       choice<RosoGainChoice>("observer.gain", AUVDIVE_REF(observer.design.gain),
                              {{"lmi", RosoGainChoice::kLmi}, {"paper", RosoGainChoice::kPaper}}),
       real("observer.lipschitz", AUVDIVE_REF(observer.design.lipschitz), 0.0, 1e3, ""),
-      real("observer.initial.heave_vel", AUVDIVE_REF(observer.design.initial_estimate[kHeaveVel]), -10, 10, "m/s"),
-      real("observer.initial.pitch_rate", AUVDIVE_REF(observer.design.initial_estimate[kPitchRate]), -10, 10, "rad/s"),
-      real("observer.initial.depth", AUVDIVE_REF(observer.design.initial_estimate[kDepth]), -100, 1000, "m"),
-      real("observer.initial.pitch_deg", AUVDIVE_REF(observer.design.initial_estimate[kPitch]), -90, 90, "deg"),
+      real("observer.initial.heave_vel", AUVDIVE_REF(observer.design.initial_estimate[kHeaveVel]),
+           -10, 10, "m/s"),
+      real("observer.initial.pitch_rate", AUVDIVE_REF(observer.design.initial_estimate[kPitchRate]),
+           -10, 10, "rad/s"),
+      real("observer.initial.depth", AUVDIVE_REF(observer.design.initial_estimate[kDepth]), -100,
+           1000, "m"),
+      real("observer.initial.pitch_deg", AUVDIVE_REF(observer.design.initial_estimate[kPitch]), -90,
+           90, "deg"),
       flag("observer.compare", AUVDIVE_REF(observer.compare)),
 
       Field{"reference.depth",
@@ -171,11 +181,14 @@ const std::vector<Field>& schema() {
             "m"},
       real("reference.pitch_deg", AUVDIVE_REF(reference.pitch), -90, 90, "deg"),
 
-      real("constraints.bow_limit_deg", AUVDIVE_REF(constraints.actuator.bow_limit), 0, 90, "deg", true),
-      real("constraints.stern_limit_deg", AUVDIVE_REF(constraints.actuator.stern_limit), 0, 90, "deg", true),
-      real("constraints.fin_rate_limit_deg_s", AUVDIVE_REF(constraints.actuator.rate_limit), 0, 1000,
-           "deg/s", true),
-      real("constraints.pitch_limit_deg", AUVDIVE_REF(constraints.outputs.pitch_limit), 0, 90, "deg", true),
+      real("constraints.bow_limit_deg", AUVDIVE_REF(constraints.actuator.bow_limit), 0, 90, "deg",
+           true),
+      real("constraints.stern_limit_deg", AUVDIVE_REF(constraints.actuator.stern_limit), 0, 90,
+           "deg", true),
+      real("constraints.fin_rate_limit_deg_s", AUVDIVE_REF(constraints.actuator.rate_limit), 0,
+           1000, "deg/s", true),
+      real("constraints.pitch_limit_deg", AUVDIVE_REF(constraints.outputs.pitch_limit), 0, 90,
+           "deg", true),
       real("constraints.depth_min", AUVDIVE_REF(constraints.outputs.depth_min), -100, 1000, "m"),
       real("constraints.depth_max", AUVDIVE_REF(constraints.outputs.depth_max), -100, 1000, "m"),
 
@@ -194,8 +207,7 @@ const std::vector<Field>& schema() {
                                    {"jonswap", ocean::SpectrumType::kJonswap}}),
       real("waves.significant_height", AUVDIVE_REF(waves.sea.significant_height), 0, 20, "m"),
       real("waves.peak_period", AUVDIVE_REF(waves.sea.period), 0.5, 60, "s"),
-      choice<ocean::PeriodConvention>("waves.period_convention",
-                                      AUVDIVE_REF(waves.sea.convention),
+      choice<ocean::PeriodConvention>("waves.period_convention", AUVDIVE_REF(waves.sea.convention),
                                       {{"peak", ocean::PeriodConvention::kPeak},
                                        {"mean", ocean::PeriodConvention::kMean},
                                        {"zero-crossing", ocean::PeriodConvention::kZeroCrossing}}),
@@ -516,8 +528,8 @@ Scenario with_overrides(const Scenario& base, const std::vector<Override>& overr
     if (!f) {
       const auto dot = o.path.rfind('.');
       const std::string prefix = dot == std::string::npos ? "" : o.path.substr(0, dot + 1);
-      throw ScenarioError(source + ": " + o.path + ": unknown key; expected one of: " +
-                          keys_under(prefix));
+      throw ScenarioError(source + ": " + o.path +
+                          ": unknown key; expected one of: " + keys_under(prefix));
     }
     read_field(*f, parse_override_value(o), s, source);
   }

@@ -47,7 +47,7 @@ enum class RenderCamera { kSide, kChase, kBelow, kAbove };
 struct ScenarioPlant {
   PlantType type = PlantType::kPaper;
   std::string model = "models/dolphin_mk2.xml";  // MJCF, relative to the scenario's directory
-  physics::MujocoStepSettings mujoco;             // timestep, integrator, wave_update_period
+  physics::MujocoStepSettings mujoco;            // timestep, integrator, wave_update_period
 };
 
 struct ScenarioVehicle {

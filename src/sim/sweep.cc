@@ -688,7 +688,7 @@ ordered_json record_head(const SweepRun& run) {
   r["draw"] = run.draw;
   r["point"] = run.point;
   r["seed"] = run.seed;
-  r["controller"] = run.scenario.controller.type;
+  r["controller"] = choice_name("controller.type", run.scenario.controller.type);
   ordered_json params = ordered_json::object();
   for (const Override& o : run.overrides) params[o.path] = yaml_to_json(YAML::Load(o.value));
   r["parameters"] = params;

@@ -91,7 +91,7 @@ TEST(NpcTest, PredictionIteratesTheFullModel) {
   // The prediction is the model's own step, input held after the last move.
   const DiveModel m = paper_model();
   NpcConfig c = npc_config(m);
-  const HorizonSpec spec = c.horizon_spec();
+  const HorizonSpec& spec = c.horizon;
   const Vector4 x0(0.1, 0.02, 1.0, 0.05);
   const Vector2 u_prev(0.1, -0.1);
   Eigen::VectorXd dU(4);

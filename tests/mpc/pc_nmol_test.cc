@@ -165,7 +165,7 @@ TEST(PcNmol, CostMatchesTheTrackingCostOfThePrediction) {
   controller.step({5.0, diving_state(), u_prev, &testing::depth_step_reference()});
   const QpProblem qp = controller.last_hard_qp();
   const CondensedPrediction& pred = controller.prediction();
-  const HorizonSpec spec = cfg.horizon_spec();
+  const HorizonSpec& spec = cfg.horizon;
   const Eigen::VectorXd& y_ref = controller.stacked_reference();
   const Eigen::VectorXd& free = controller.free_response();
   const double constant = spec.output_weight * (free - y_ref).squaredNorm();

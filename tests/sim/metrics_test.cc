@@ -81,14 +81,20 @@ TEST(MetricsTest, TableCoversTheMetricsOnce) {
   for (const MetricInfo& m : metric_table()) {
     EXPECT_TRUE(keys.insert(m.key).second) << m.key;
     EXPECT_NE(m.real == nullptr, m.count == nullptr) << m.key;
-    if (m.count) EXPECT_STREQ(m.unit, "") << m.key;
+    if (m.count) {
+      EXPECT_STREQ(m.unit, "") << m.key;
+    }
   }
   Metrics x;
   x.depth_rmse_settled = 0.25;
   x.violations_pitch = 3;
   for (const MetricInfo& m : metric_table()) {
-    if (std::string(m.key) == "depth_rmse_settled") EXPECT_EQ(metric_value(m, x), 0.25);
-    if (std::string(m.key) == "violations.pitch") EXPECT_EQ(metric_value(m, x), 3.0);
+    if (std::string(m.key) == "depth_rmse_settled") {
+      EXPECT_EQ(metric_value(m, x), 0.25);
+    }
+    if (std::string(m.key) == "violations.pitch") {
+      EXPECT_EQ(metric_value(m, x), 3.0);
+    }
   }
 }
 

@@ -169,9 +169,9 @@ TEST(ScenarioTest, WithOverridesEqualsParsingTheOverriddenText) {
   EXPECT_EQ(scenario_to_yaml(a), scenario_to_yaml(b));
   EXPECT_EQ(a.controller.type, ControllerType::kPcNmol);
   EXPECT_THROW(with_overrides(base, {{"controller.typo", "pid"}}, "b.yaml"), ScenarioError);
-  EXPECT_THROW(with_overrides(base, {{"controller.period", "0.05"}, {"controller.type", "npc"}},
-                              "b.yaml"),
-               ScenarioError);  // validated like a file
+  EXPECT_THROW(
+      with_overrides(base, {{"controller.period", "0.05"}, {"controller.type", "npc"}}, "b.yaml"),
+      ScenarioError);  // validated like a file
 }
 
 }  // namespace

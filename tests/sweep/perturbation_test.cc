@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "src/physics/mujoco_plant.h"
-#include "src/sim/run_model.h"
 #include "src/sim/run.h"
+#include "src/sim/run_model.h"
 #include "src/sim/sweep.h"
 
 namespace auvdive {
