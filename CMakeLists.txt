@@ -3,6 +3,8 @@ project(auvdive VERSION 0.1.0 LANGUAGES C CXX)
 
 # One build for the testbed: per-area static libraries, the `auvdive`
 # program, GoogleTest suites (ctest) and Google Benchmark programs.
+# `cmake --install` installs the libraries, their headers and the CMake
+# package `auvdive` (cmake/auvdive_install.cmake).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,6 +18,9 @@ option(AUVDIVE_WERROR "Treat warnings as errors (CI)" OFF)
 option(AUVDIVE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AUVDIVE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(AUVDIVE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# OFF: the controllers alone, without MuJoCo, OSMesa, PLplot, yaml-cpp etc.
+option(AUVDIVE_BUILD_TESTBED "Build the testbed (src/) and the auvdive program" ON)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 # GCC 12 reports false -Wrestrict positives inside std::string concatenation.
@@ -37,67 +42,82 @@ if(AUVDIVE_SANITIZE)
 endif()
 
 # --- dependencies: every one a Debian 12 package (scripts/setup) ----------
+# controllers/
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(mujoco 2.2 REQUIRED)
 find_package(NLopt REQUIRED)
-find_package(Threads REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
-find_library(CSDP_LIBRARY NAMES sdp REQUIRED)
-find_path(CSDP_INCLUDE_DIR csdp/declarations.h REQUIRED)
-find_package(LAPACK REQUIRED)
-add_library(csdp::csdp INTERFACE IMPORTED)
-target_link_libraries(csdp::csdp INTERFACE ${CSDP_LIBRARY} LAPACK::LAPACK m)
-target_include_directories(csdp::csdp INTERFACE ${CSDP_INCLUDE_DIR}/csdp)
-target_compile_definitions(csdp::csdp INTERFACE NOSHORTS)
+find_package(CSDP REQUIRED)  # cmake/FindCSDP.cmake: csdp::csdp (link only)
+# src/ and the program
+if(AUVDIVE_BUILD_TESTBED)
+  find_package(yaml-cpp REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(mujoco 2.2 REQUIRED)
+  find_package(Threads REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+endif()
 
 # --- one static library per area -------------------------------------------
-# auvdive_area(NAME DIR DEPS...): every .cc in DIR becomes libauvdive_NAME.
+# auvdive_area(NAME DIR DEPS... [PRIVATE DEPS...]): every .cc in DIR becomes
+# libauvdive_NAME; DEPS are public (the area's headers include them),
+# those after PRIVATE only its .cc files use (a static library still
+# passes them on to the link). DIR's headers are installed under
+# include/auvdive/DIR (cmake/auvdive_install.cmake).
 function(auvdive_area name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cc)
   if(sources)
     add_library(auvdive_${name} STATIC ${sources})
-    target_include_directories(auvdive_${name} PUBLIC ${CMAKE_SOURCE_DIR})
+    target_include_directories(auvdive_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>)
     target_link_libraries(auvdive_${name} PUBLIC ${ARGN})
   else()
     add_library(auvdive_${name} INTERFACE)
-    target_include_directories(auvdive_${name} INTERFACE ${CMAKE_SOURCE_DIR})
+    target_include_directories(auvdive_${name} INTERFACE $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>)
     target_link_libraries(auvdive_${name} INTERFACE ${ARGN})
   endif()
+  set_property(TARGET auvdive_${name} PROPERTY AUVDIVE_HEADER_DIR ${dir})
 endfunction()
 
 # controllers/: Eigen and their solvers only. No MuJoCo, no files, no clocks.
 auvdive_area(dive_model controllers/dive_model Eigen3::Eigen)
-auvdive_area(observer controllers/observer auvdive_dive_model csdp::csdp)
-auvdive_area(mpc controllers/mpc auvdive_dive_model NLopt::nlopt)
+auvdive_area(observer controllers/observer auvdive_dive_model PRIVATE csdp::csdp)
+# CSDP's headers and the NOSHORTS they need reach only the wrapper that
+# includes them (sdp.h itself is plain Eigen).
+set_source_files_properties(controllers/observer/sdp.cc PROPERTIES
+  COMPILE_OPTIONS "-isystem;${CSDP_INCLUDE_DIRS}"
+  COMPILE_DEFINITIONS "${CSDP_DEFINITIONS}")
+auvdive_area(mpc controllers/mpc auvdive_dive_model PRIVATE NLopt::nlopt)  # npc.cc only
 auvdive_area(baseline controllers/baseline auvdive_dive_model)
 add_library(auvdive_controllers INTERFACE)
 target_link_libraries(auvdive_controllers INTERFACE
   auvdive_dive_model auvdive_observer auvdive_mpc auvdive_baseline)
+add_library(auvdive::controllers ALIAS auvdive_controllers)
 
-# src/: the testbed.
+# src/: the testbed. src/plant (the Plant interface and the paper plant) is
+# Eigen only and the controllers' tests run against it, so it is built
+# without the testbed too (then for the tests only, not installed).
 auvdive_area(plant src/plant auvdive_dive_model)
-auvdive_area(ocean src/ocean Eigen3::Eigen)
-auvdive_area(report src/report PkgConfig::PLPLOT)
-auvdive_area(physics src/physics auvdive_plant auvdive_ocean auvdive_dive_model mujoco::mujoco Threads::Threads)
-auvdive_area(sim src/sim auvdive_plant auvdive_ocean auvdive_physics auvdive_controllers
-  auvdive_report yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
-auvdive_area(render src/render auvdive_sim auvdive_physics auvdive_ocean mujoco::mujoco
-  PkgConfig::OSMESA PkgConfig::PNG PkgConfig::PLPLOT)
-add_library(auvdive_core INTERFACE)
-target_link_libraries(auvdive_core INTERFACE
-  auvdive_plant auvdive_ocean auvdive_physics auvdive_sim auvdive_render auvdive_report)
+if(AUVDIVE_BUILD_TESTBED)
+  auvdive_area(ocean src/ocean Eigen3::Eigen)
+  auvdive_area(report src/report PRIVATE PkgConfig::PLPLOT)  # plot.cc only
+  auvdive_area(physics src/physics auvdive_plant auvdive_ocean auvdive_dive_model mujoco::mujoco
+    PRIVATE Threads::Threads)
+  auvdive_area(sim src/sim auvdive_plant auvdive_ocean auvdive_physics auvdive_controllers
+    auvdive_report yaml-cpp nlohmann_json::nlohmann_json PRIVATE Threads::Threads)
+  auvdive_area(render src/render auvdive_sim auvdive_physics auvdive_ocean mujoco::mujoco
+    PRIVATE PkgConfig::OSMESA PkgConfig::PNG)
+  add_library(auvdive_core INTERFACE)
+  target_link_libraries(auvdive_core INTERFACE
+    auvdive_plant auvdive_ocean auvdive_physics auvdive_sim auvdive_render auvdive_report)
+  add_library(auvdive::testbed ALIAS auvdive_core)
 
-file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
-add_executable(auvdive ${app_sources})
-target_link_libraries(auvdive PRIVATE auvdive_core auvdive_controllers CLI11::CLI11)
-target_compile_definitions(auvdive PRIVATE AUVDIVE_VERSION="${PROJECT_VERSION}"
-  AUVDIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cc)
+  add_executable(auvdive ${app_sources})
+  target_link_libraries(auvdive PRIVATE auvdive_core auvdive_controllers CLI11::CLI11)
+  target_compile_definitions(auvdive PRIVATE AUVDIVE_VERSION="${PROJECT_VERSION}"
+    AUVDIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
 
 # --- tests: one executable per area, tests/<area>/*_test.cc ---------------
 if(AUVDIVE_BUILD_TESTS)
@@ -109,6 +129,10 @@ if(AUVDIVE_BUILD_TESTS)
     if(IS_DIRECTORY ${area_dir})
       get_filename_component(area ${area_dir} NAME)
       file(GLOB test_sources CONFIGURE_DEPENDS ${area_dir}/*_test.cc)
+      # Without the testbed only the suites of built areas remain.
+      if(NOT AUVDIVE_BUILD_TESTBED AND NOT (TARGET auvdive_${area} AND NOT area STREQUAL "sim"))
+        set(test_sources "")
+      endif()
       if(test_sources)
         add_executable(test_${area} ${test_sources})
         # A suite links its own area's library (so one area's work in
@@ -139,6 +163,9 @@ if(AUVDIVE_BUILD_BENCH)
   foreach(src ${bench_sources})
     get_filename_component(name ${src} NAME_WE)
     string(REGEX REPLACE "_bench$" "" area ${name})
+    if(NOT AUVDIVE_BUILD_TESTBED AND NOT TARGET auvdive_${area})
+      continue()  # needs the testbed
+    endif()
     add_executable(${name} ${src})
     if(TARGET auvdive_${area})
       target_link_libraries(${name} PRIVATE auvdive_${area} auvdive_plant benchmark::benchmark)
@@ -147,4 +174,10 @@ if(AUVDIVE_BUILD_BENCH)
     endif()
     target_compile_definitions(${name} PRIVATE AUVDIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endforeach()
+endif()
+
+# --- install rules and the CMake package; its consumer test ----------------
+include(auvdive_install)
+if(AUVDIVE_BUILD_TESTS)
+  add_subdirectory(tests/package)
 endif()
