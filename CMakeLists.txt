@@ -82,9 +82,10 @@ endfunction()
 # controllers/: Eigen and their solvers only. No MuJoCo, no files, no clocks.
 auvdive_area(dive_model controllers/dive_model Eigen3::Eigen)
 auvdive_area(observer controllers/observer auvdive_dive_model PRIVATE csdp::csdp)
-# CSDP's headers and the NOSHORTS they need reach only the wrapper that
-# includes them (sdp.h itself is plain Eigen).
-set_source_files_properties(controllers/observer/sdp.cc PROPERTIES
+# CSDP's headers and the NOSHORTS they need reach only the files that
+# include them: the wrapper (sdp.h itself is plain Eigen) and its test,
+# which calls CSDP's initparams.
+set_source_files_properties(controllers/observer/sdp.cc tests/observer/sdp_test.cc PROPERTIES
   COMPILE_OPTIONS "-isystem;${CSDP_INCLUDE_DIRS}"
   COMPILE_DEFINITIONS "${CSDP_DEFINITIONS}")
 auvdive_area(mpc controllers/mpc auvdive_dive_model PRIVATE NLopt::nlopt)  # npc.cc only
