@@ -14,9 +14,8 @@
 #
 # csdp::csdp carries no include path or definitions on purpose: CSDP's
 # header directory holds generic names (index.h, parameters.h) and NOSHORTS
-# is a bare macro, so only the one source file that includes CSDP's headers
-# gets them (see CMakeLists.txt).
-include(CMakeFindDependencyMacro)
+# is a bare macro, so only the source files that include CSDP's headers
+# get them (see CMakeLists.txt).
 find_library(CSDP_LIBRARY NAMES sdp)
 find_path(CSDP_INCLUDE_DIR csdp/declarations.h)
 set(CSDP_INCLUDE_DIRS ${CSDP_INCLUDE_DIR}/csdp)
