@@ -2,6 +2,7 @@
 //                          [--only INDEX]
 // auvdive merge DIR... --out DIR
 #include <cstdio>
+#include <set>
 #include <thread>
 
 #include "src/app/commands.h"
@@ -140,6 +141,32 @@ struct MergeArgs {
   bool quiet = false;
 };
 
+// Indices as ranges: "2, 6, 9-12".
+std::string index_ranges(const std::vector<long>& indices) {
+  std::string out;
+  for (size_t k = 0; k < indices.size();) {
+    size_t e = k;
+    while (e + 1 < indices.size() && indices[e + 1] == indices[e] + 1) ++e;
+    if (!out.empty()) out += ", ";
+    out += std::to_string(indices[k]);
+    if (e > k) out += "-" + std::to_string(indices[e]);
+    k = e + 1;
+  }
+  return out;
+}
+
+// "shards 2/4, 3/4" of the indices when the inputs were shards of N.
+std::string shards_of(const std::vector<long>& indices, int count) {
+  if (count < 1) return "";
+  std::set<long> shards;
+  for (long i : indices) shards.insert(i % count + 1);
+  std::string out;
+  for (long s : shards) {
+    out += (out.empty() ? "" : ", ") + std::to_string(s) + "/" + std::to_string(count);
+  }
+  return (shards.size() == 1 ? " (shard " : " (shards ") + out + ")";
+}
+
 int merge_command(const MergeArgs& a) {
   const SweepOutcome r = merge_sweeps(a.dirs, a.out);
   if (!r.figure_error.empty()) {
@@ -153,7 +180,24 @@ int merge_command(const MergeArgs& a) {
     print_rates(s);
     std::printf("  wrote %s\n", a.out.c_str());
   }
-  return 0;
+  // an incomplete study is not passed off as a smaller complete one
+  const long total = r.summary["total_runs"].get<long>();
+  if (!r.missing.empty()) {
+    std::fprintf(stderr,
+                 "auvdive merge: %zu of %ld runs are missing: index %s%s; %s holds the other "
+                 "%ld. Run the missing shards again (the same command resumes its directory) "
+                 "and merge again, or run one index with `auvdive sweep SWEEP --only INDEX`\n",
+                 r.missing.size(), total, index_ranges(r.missing).c_str(),
+                 shards_of(r.missing, r.shard_count).c_str(), a.out.c_str(),
+                 total - static_cast<long>(r.missing.size()));
+  }
+  if (!r.error_runs.empty()) {
+    std::fprintf(stderr,
+                 "auvdive merge: %zu of %ld runs could not be run: index %s (status \"error: "
+                 "...\" in %s/runs.jsonl)\n",
+                 r.error_runs.size(), total, index_ranges(r.error_runs).c_str(), a.out.c_str());
+  }
+  return r.missing.empty() && r.error_runs.empty() ? 0 : 1;
 }
 
 void register_merge(CLI::App& app, int* exit_code) {

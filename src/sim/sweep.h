@@ -230,10 +230,16 @@ struct SweepOptions {
 };
 
 struct SweepOutcome {
-  long shard_runs = 0;   // runs in this shard
-  long resumed = 0;      // found in runs.jsonl
-  long executed = 0;     // run now
-  long errors = 0;       // runs that threw (recorded with an "error: ..." status)
+  long shard_runs = 0;  // runs in this shard
+  long resumed = 0;     // found in runs.jsonl
+  long executed = 0;    // run now
+  long errors = 0;      // runs that threw (recorded with an "error: ..." status)
+  // merge_sweeps only: the sweep's indices no input holds, those recorded
+  // with an "error: ..." status, and the N of the inputs' --shard I/N when
+  // they agree (else 0)
+  std::vector<long> missing;
+  std::vector<long> error_runs;
+  int shard_count = 0;
   SweepRecords records;  // everything in the directory after the sweep
   nlohmann::ordered_json summary;
   double wall_time_s = 0;
@@ -253,7 +259,10 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt);
 // sweep.yaml, runs.jsonl sorted by index, summary.csv, summary.json,
 // figures. Throws ScenarioError for directories of different sweeps, an
 // index present twice with different content, or an out_dir holding runs
-// that are not among the inputs.
+// that are not among the inputs. Indices of the sweep (0 to total_runs()
+// of the sweep with the most draws) that no input holds are not an error
+// here: they are in SweepOutcome::missing (the files are written with the
+// runs present), for the caller to report.
 SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace auvdive

@@ -75,6 +75,25 @@ std::string pass_text(long done, long passed) {
   return buf;
 }
 
+// The N of the inputs' `--shard I/N` (their summary.json) when they all
+// name the same one, else 0.
+int recorded_shard_count(const std::vector<std::string>& dirs) {
+  int count = 0;
+  for (const std::string& d : dirs) {
+    const fs::path p = fs::path(d) / "summary.json";
+    if (!fs::exists(p)) continue;
+    const ordered_json s = ordered_json::parse(read_text(p), nullptr, false);
+    int i = 0, n = 0;
+    if (!s.is_object() || !s.contains("shard") || !s["shard"].is_string() ||
+        std::sscanf(s["shard"].get<std::string>().c_str(), "%d/%d", &i, &n) != 2 || n < 1) {
+      return 0;
+    }
+    if (count != 0 && n != count) return 0;
+    count = n;
+  }
+  return count;
+}
+
 }  // namespace
 
 SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
@@ -248,6 +267,17 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
   }
   outcome.shard_runs = sw.total_runs();
   outcome.resumed = static_cast<long>(outcome.records.size());
+  // what the inputs lack or could not run: a failed or cancelled shard
+  for (long i = 0; i < sw.total_runs(); ++i) {
+    if (!outcome.records.count(i)) outcome.missing.push_back(i);
+  }
+  for (const auto& [index, rec] : outcome.records) {
+    if (index < sw.total_runs() && rec.value("status", "").compare(0, 6, "error:") == 0) {
+      outcome.error_runs.push_back(index);
+    }
+  }
+  outcome.errors = static_cast<long>(outcome.error_runs.size());
+  outcome.shard_count = recorded_shard_count(dirs);
 
   fs::create_directories(out_dir);
   write_text(fs::path(out_dir) / "sweep.yaml", sw.canonical_yaml());

@@ -143,11 +143,14 @@ TEST_F(SweepCommand, TheShardsTogetherAreTheWholeSweep) {
   EXPECT_EQ(s["completed"], 6);
   EXPECT_TRUE(fs::exists(m / "figures/distributions.png"));
 
-  // merging a shard with itself is harmless; a conflicting duplicate is refused
-  EXPECT_EQ(
-      run_auvdive("merge " + quoted(a) + " " + quoted(a) + " --quiet --out " + quoted(m / "again"))
-          .status,
-      0);
+  // merging a shard with itself is no conflict, but it is half the sweep;
+  // a conflicting duplicate is refused
+  const auto half =
+      run_auvdive("merge " + quoted(a) + " " + quoted(a) + " --quiet --out " + quoted(m / "again"));
+  EXPECT_EQ(half.status, 1) << half.output;
+  EXPECT_NE(half.output.find("3 of 6 runs are missing: index 1, 3, 5 (shard 2/2)"),
+            std::string::npos)
+      << half.output;
   const auto c = temp_dir("sweep-conflict");
   fs::copy(b, c, fs::copy_options::recursive);
   auto lines = lines_of(c / "runs.jsonl");
@@ -159,6 +162,45 @@ TEST_F(SweepCommand, TheShardsTogetherAreTheWholeSweep) {
   EXPECT_EQ(conflict.status, 2) << conflict.output;
   EXPECT_NE(conflict.output.find("run 0 is in"), std::string::npos) << conflict.output;
   for (const auto& p : {a, b, m, c}) fs::remove_all(p);
+}
+
+// A shard that failed or was cancelled is missing from the merge: the merge
+// writes the runs it has, names the missing indices and their shard, and
+// exits 1, so that a smaller study does not pass for the whole one.
+TEST_F(SweepCommand, MergeWithAShardMissingNamesItsRunsAndExitsOne) {
+  const auto a = temp_dir("sweep-third1"), c = temp_dir("sweep-third3"), m = temp_dir("sweep-mm");
+  ASSERT_EQ(run_auvdive("sweep " + kSweep + " --quiet --shard 1/3 --out " + quoted(a)).status, 0);
+  ASSERT_EQ(run_auvdive("sweep " + kSweep + " --quiet --shard 3/3 --out " + quoted(c)).status, 0);
+  fs::remove_all(m);
+  const auto r = run_auvdive("merge " + quoted(a) + " " + quoted(c) + " --out " + quoted(m));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("2 of 6 runs are missing: index 1, 4 (shard 2/3)"), std::string::npos)
+      << r.output;
+  // what there is, is written: the four runs of shards 1 and 3, counted as 4 of 6
+  auto present = lines_by_index(*whole_ / "runs.jsonl");
+  present.erase(1);
+  present.erase(4);
+  EXPECT_EQ(lines_by_index(m / "runs.jsonl"), present);
+  const auto s = nlohmann::json::parse(read_file(m / "summary.json"));
+  EXPECT_EQ(s["completed"], 4);
+  EXPECT_EQ(s["missing"], 2);
+
+  // a run that could not be run (an "error: ..." record) fails the merge too
+  const auto e = temp_dir("sweep-errored");
+  fs::copy(*whole_, e, fs::copy_options::recursive);
+  std::string text;
+  for (const auto& [i, line] : lines_by_index(e / "runs.jsonl")) {
+    auto j = nlohmann::ordered_json::parse(line);
+    if (i == 2) j["status"] = "error: the test says so";
+    text += j.dump() + "\n";
+  }
+  std::ofstream(e / "runs.jsonl", std::ios::binary | std::ios::trunc) << text;
+  const auto err = run_auvdive("merge " + quoted(e) + " --quiet --out " + quoted(m / "errored"));
+  EXPECT_EQ(err.status, 1) << err.output;
+  EXPECT_NE(err.output.find("1 of 6 runs could not be run: index 2"), std::string::npos)
+      << err.output;
+  EXPECT_EQ(err.output.find("missing"), std::string::npos) << err.output;
+  for (const auto& p : {a, c, m, e}) fs::remove_all(p);
 }
 
 TEST_F(SweepCommand, AnInterruptedSweepResumesToTheSameRuns) {
