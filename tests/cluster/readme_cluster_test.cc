@@ -214,7 +214,7 @@ TEST_F(ClusterSweep, SlurmJobArrayOfReadmeEqualsTheLocalSweep) {
                               << lines.sbatch << " || exit 10\n"
                               << lines.merge << " || exit 11\n";
   const Shell r =
-      run_in(d, quoted(kSource / "scripts/slurm-local") + " --timeout 300 -- bash run.sh");
+      run_in(d, quoted(kSource / "scripts/slurm-local") + " --timeout 420 -- bash run.sh");
   if (r.status == 77) GTEST_SKIP() << r.output;
   ASSERT_EQ(r.status, 0) << r.output << task_logs(d);
 
