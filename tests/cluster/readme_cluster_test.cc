@@ -203,7 +203,7 @@ TEST_F(ClusterSweep, SlurmJobArrayOfReadmeEqualsTheLocalSweep) {
                               << "( " << lines.sbatch << " ) > first-submit.out 2>&1 &\n"
                               << "submit=$!\n"
                               << "job=\n"
-                              << "while [ -z \"$job\" ]; do sleep 0.2; "
+                              << "while [ -z \"$job\" ] && kill -0 $submit; do sleep 0.2; "
                                  "job=$(squeue -h -r -o %F | head -n 1); done\n"
                               << "scancel \"${job}_4\"\n"
                               << "scontrol update nodename=\"$node\" state=resume\n"
@@ -216,7 +216,7 @@ TEST_F(ClusterSweep, SlurmJobArrayOfReadmeEqualsTheLocalSweep) {
   const Shell r =
       run_in(d, quoted(kSource / "scripts/slurm-local") + " --timeout 420 -- bash run.sh");
   if (r.status == 77) GTEST_SKIP() << r.output;
-  ASSERT_EQ(r.status, 0) << r.output << task_logs(d);
+  ASSERT_EQ(r.status, 0) << r.output << read_file(d / "first-submit.out") << task_logs(d);
 
   // the cancelled task: the merge names its runs (sbatch --wait of Slurm
   // 22.05 exits 0 for a task cancelled before it started, so the merge is
