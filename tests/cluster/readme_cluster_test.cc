@@ -215,7 +215,10 @@ TEST_F(ClusterSweep, SlurmJobArrayOfReadmeEqualsTheLocalSweep) {
                               << lines.merge << " || exit 11\n";
   const Shell r =
       run_in(d, quoted(kSource / "scripts/slurm-local") + " --timeout 420 -- bash run.sh");
-  if (r.status == 77) GTEST_SKIP() << r.output;
+  if (r.status == 77) {
+    fs::remove_all(d);
+    GTEST_SKIP() << r.output;
+  }
   ASSERT_EQ(r.status, 0) << r.output << read_file(d / "first-submit.out") << task_logs(d);
 
   // the cancelled task: the merge names its runs (sbatch --wait of Slurm
