@@ -1,22 +1,8 @@
 #include "controllers/dive_model/dive_model.h"
 
 #include <cmath>
-#include <cstring>
 
 namespace auvdive {
-
-bool parse_linearization(const char* name, Linearization* out) {
-  if (std::strcmp(name, "paper") == 0) {
-    *out = Linearization::kPaper;
-  } else if (std::strcmp(name, "taylor") == 0) {
-    *out = Linearization::kTaylor;
-  } else if (std::strcmp(name, "quasi-lpv") == 0) {
-    *out = Linearization::kQuasiLpv;
-  } else {
-    return false;
-  }
-  return true;
-}
 
 const char* linearization_name(Linearization lin) {
   switch (lin) {

@@ -35,8 +35,7 @@ enum class Linearization {
   kQuasiLpv,  // A + G(x_hat) with g(x) = G(x) x exactly, no offset
 };
 
-// Parses "paper", "taylor", "quasi-lpv"; returns false on anything else.
-bool parse_linearization(const char* name, Linearization* out);
+// The name scenario files use ("paper", "taylor", "quasi-lpv").
 const char* linearization_name(Linearization lin);
 
 // An affine one-step model x(k+1) = A x(k) + B u(k) + c about some point.

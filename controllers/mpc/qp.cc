@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -21,18 +20,6 @@ const char* qp_status_name(QpStatus s) {
       return "infeasible";
   }
   return "?";
-}
-
-bool parse_qp_backend(const char* name, QpBackend* out) {
-  if (name == nullptr) return false;
-  if (std::strcmp(name, "active-set") == 0) {
-    *out = QpBackend::kActiveSet;
-  } else if (std::strcmp(name, "hildreth") == 0) {
-    *out = QpBackend::kHildreth;
-  } else {
-    return false;
-  }
-  return true;
 }
 
 const char* qp_backend_name(QpBackend backend) {

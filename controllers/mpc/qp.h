@@ -76,8 +76,7 @@ enum class QpBackend {
   kActiveSet,  // Goldfarb-Idnani dual active-set method: exact, the reference
   kHildreth,   // the paper's dual coordinate method (Hildreth's procedure)
 };
-// Parses "active-set", "hildreth"; returns false on anything else.
-bool parse_qp_backend(const char* name, QpBackend* out);
+// The name scenario files use ("active-set", "hildreth").
 const char* qp_backend_name(QpBackend backend);
 
 // Settings of each backend, with the defaults of the scenario schema.

@@ -32,18 +32,14 @@ struct Field {
   double min = -kInf;  // range of the value as written in the file
   double max = kInf;
   bool min_exclusive = false;
-  std::vector<std::string> choices;  // choices: the names, in the order of choice_values
+  std::vector<std::string> choices;  // choices: the names, in the order of the enum's values
   double scale = 1.0;                // file value * scale = stored value
   std::string unit;
-  std::vector<int> choice_values;                  // choices: the enum values of the names
   std::function<int(Scenario&)> get_choice;        // choices: the stored enum as int
   std::function<void(Scenario&, int)> set_choice;  // choices: store an enum value
   // The name of a choice's value ("" if none matches).
   std::string choice_name(int value) const {
-    for (size_t i = 0; i < choices.size(); ++i) {
-      if (choice_values[i] == value) return choices[i];
-    }
-    return "";
+    return value >= 0 && value < static_cast<int>(choices.size()) ? choices[value] : "";
   }
 };
 
@@ -64,15 +60,12 @@ Field real(std::string path, std::function<void*(Scenario&)> ref, double lo, dou
 Field integer(std::string path, std::function<void*(Scenario&)> ref, double lo, double hi) {
   return Field{std::move(path), Kind::kInt, std::move(ref), lo, hi, false, {}, 1.0, ""};
 }
-// A key whose value is one of named enum values, stored as the enum.
+// A key whose value is one of named enum values, stored as the enum; the
+// names are given in the order of the enum's values (0, 1, ...).
 template <class Enum>
 Field choice(std::string path, std::function<void*(Scenario&)> ref,
-             std::vector<std::pair<std::string, Enum>> names) {
-  Field f{std::move(path), Kind::kChoice, ref, -kInf, kInf, false, {}, 1.0, ""};
-  for (const auto& [name, value] : names) {
-    f.choices.push_back(name);
-    f.choice_values.push_back(static_cast<int>(value));
-  }
+             std::vector<std::string> names) {
+  Field f{std::move(path), Kind::kChoice, ref, -kInf, kInf, false, std::move(names), 1.0, ""};
   f.get_choice = [ref](Scenario& s) { return static_cast<int>(*static_cast<Enum*>(ref(s))); };
   f.set_choice = [ref](Scenario& s, int v) { *static_cast<Enum*>(ref(s)) = static_cast<Enum>(v); };
   return f;
@@ -93,14 +86,11 @@ const std::vector<Field>& schema() {
       real("duration", AUVDIVE_REF(duration), 0.0, 1e6, "s", true),
       seed("seed", AUVDIVE_REF(seed)),
 
-      choice<PlantType>("plant.type", AUVDIVE_REF(plant.type),
-                        {{"paper", PlantType::kPaper}, {"mujoco", PlantType::kMujoco}}),
+      choice<PlantType>("plant.type", AUVDIVE_REF(plant.type), {"paper", "mujoco"}),
       text("plant.model", AUVDIVE_REF(plant.model)),
       real("plant.timestep", AUVDIVE_REF(plant.mujoco.timestep), 1e-5, 0.05, "s"),
       choice<physics::MujocoIntegrator>("plant.integrator", AUVDIVE_REF(plant.mujoco.integrator),
-                                        {{"euler", physics::MujocoIntegrator::kEuler},
-                                         {"rk4", physics::MujocoIntegrator::kRk4},
-                                         {"implicit", physics::MujocoIntegrator::kImplicit}}),
+                                        {"euler", "rk4", "implicit"}),
       real("plant.wave_update_period", AUVDIVE_REF(plant.mujoco.wave_update_period), 0.0, 0.5, "s"),
 
       real("vehicle.speed", AUVDIVE_REF(vehicle.speed), 0.0, 10.0, "m/s", true),
@@ -110,9 +100,7 @@ const std::vector<Field>& schema() {
       real("vehicle.pitch_inertia", AUVDIVE_REF(vehicle.pitch_inertia), 1.0, 1e8, "kg m^2"),
 
       choice<ControllerType>("controller.type", AUVDIVE_REF(controller.type),
-                             {{"pid", ControllerType::kPid},
-                              {"pc-nmol", ControllerType::kPcNmol},
-                              {"npc", ControllerType::kNpc}}),
+                             {"pid", "pc-nmol", "npc"}),
       real("controller.period", AUVDIVE_REF(controller.predictive.horizon.period), 0.001, 10.0,
            "s"),
       integer("controller.horizon", AUVDIVE_REF(controller.predictive.horizon.horizon), 1, 500),
@@ -122,14 +110,11 @@ const std::vector<Field>& schema() {
            0.0, 1e9, "", true),
       real("controller.input_weight", AUVDIVE_REF(controller.predictive.horizon.input_weight), 0.0,
            1e9, "", true),
-      choice<QpBackend>(
-          "controller.qp_solver", AUVDIVE_REF(controller.predictive.qp_solver),
-          {{"active-set", QpBackend::kActiveSet}, {"hildreth", QpBackend::kHildreth}}),
+      choice<QpBackend>("controller.qp_solver", AUVDIVE_REF(controller.predictive.qp_solver),
+                        {"active-set", "hildreth"}),
       choice<Linearization>("controller.linearization",
                             AUVDIVE_REF(controller.predictive.linearization),
-                            {{"paper", Linearization::kPaper},
-                             {"taylor", Linearization::kTaylor},
-                             {"quasi-lpv", Linearization::kQuasiLpv}}),
+                            {"paper", "taylor", "quasi-lpv"}),
       integer("controller.hildreth_max_iterations",
               AUVDIVE_REF(controller.predictive.hildreth_max_iterations), 1, 1000000),
       real("controller.hildreth_tolerance", AUVDIVE_REF(controller.predictive.hildreth_tolerance),
@@ -137,9 +122,8 @@ const std::vector<Field>& schema() {
       real("controller.soft_penalty", AUVDIVE_REF(controller.predictive.soft_penalty), 0.0, 1e12,
            "", true),
       real("controller.pitch_backoff_deg", AUVDIVE_REF(controller.pitch_backoff), 0.0, 90, "deg"),
-      choice<PredictionModel>(
-          "controller.prediction_model", AUVDIVE_REF(controller.prediction_model),
-          {{"paper", PredictionModel::kPaper}, {"linear", PredictionModel::kLinear}}),
+      choice<PredictionModel>("controller.prediction_model",
+                              AUVDIVE_REF(controller.prediction_model), {"paper", "linear"}),
       real("controller.pid.depth_kp", AUVDIVE_REF(controller.pid.depth_kp), 0.0, 1e3, ""),
       real("controller.pid.depth_ki", AUVDIVE_REF(controller.pid.depth_ki), 0.0, 1e3, ""),
       real("controller.pid.depth_kd", AUVDIVE_REF(controller.pid.depth_kd), 0.0, 1e3, ""),
@@ -153,12 +137,8 @@ const std::vector<Field>& schema() {
       real("controller.npc.tolerance", AUVDIVE_REF(controller.npc.tolerance), 0.0, 1.0, "", true),
       flag("controller.npc.force_failure", AUVDIVE_REF(controller.npc.force_failure)),
 
-      choice<ObserverType>("observer.type", AUVDIVE_REF(observer.type),
-                           {{"truth", ObserverType::kTruth},
-                            {"roso", ObserverType::kRoso},
-                            {"foso", ObserverType::kFoso}}),
-      choice<RosoGainChoice>("observer.gain", AUVDIVE_REF(observer.design.gain),
-                             {{"lmi", RosoGainChoice::kLmi}, {"paper", RosoGainChoice::kPaper}}),
+      choice<ObserverType>("observer.type", AUVDIVE_REF(observer.type), {"truth", "roso", "foso"}),
+      choice<RosoGainChoice>("observer.gain", AUVDIVE_REF(observer.design.gain), {"lmi", "paper"}),
       real("observer.lipschitz", AUVDIVE_REF(observer.design.lipschitz), 0.0, 1e3, ""),
       real("observer.initial.heave_vel", AUVDIVE_REF(observer.design.initial_estimate[kHeaveVel]),
            -10, 10, "m/s"),
@@ -202,15 +182,11 @@ const std::vector<Field>& schema() {
       integer("sensors.delay_steps", AUVDIVE_REF(sensors.delay_steps), 0, 1000),
 
       choice<ocean::SpectrumType>("waves.spectrum", AUVDIVE_REF(waves.sea.spectrum),
-                                  {{"none", ocean::SpectrumType::kNone},
-                                   {"pierson-moskowitz", ocean::SpectrumType::kPiersonMoskowitz},
-                                   {"jonswap", ocean::SpectrumType::kJonswap}}),
+                                  {"none", "pierson-moskowitz", "jonswap"}),
       real("waves.significant_height", AUVDIVE_REF(waves.sea.significant_height), 0, 20, "m"),
       real("waves.peak_period", AUVDIVE_REF(waves.sea.period), 0.5, 60, "s"),
       choice<ocean::PeriodConvention>("waves.period_convention", AUVDIVE_REF(waves.sea.convention),
-                                      {{"peak", ocean::PeriodConvention::kPeak},
-                                       {"mean", ocean::PeriodConvention::kMean},
-                                       {"zero-crossing", ocean::PeriodConvention::kZeroCrossing}}),
+                                      {"peak", "mean", "zero-crossing"}),
       real("waves.jonswap_gamma", AUVDIVE_REF(waves.sea.jonswap_gamma), 1.0, 10.0, ""),
       real("waves.encounter_angle_deg", AUVDIVE_REF(waves.sea.heading), -360, 360, "deg"),
       integer("waves.components", AUVDIVE_REF(waves.sea.components), 1, 100000),
@@ -220,9 +196,8 @@ const std::vector<Field>& schema() {
       real("waves.inertia_coefficient", AUVDIVE_REF(waves.inertia_coefficient), 0, 10, ""),
       seed("waves.seed", AUVDIVE_REF(waves.sea.seed)),
       integer("waves.strips", AUVDIVE_REF(waves.strips), 2, 1000),
-      choice<WaveLoadMapping>(
-          "waves.load_mapping", AUVDIVE_REF(waves.load_mapping),
-          {{"physical", WaveLoadMapping::kPhysical}, {"paper", WaveLoadMapping::kPaper}}),
+      choice<WaveLoadMapping>("waves.load_mapping", AUVDIVE_REF(waves.load_mapping),
+                              {"physical", "paper"}),
       real("waves.load_scale", AUVDIVE_REF(waves.load_scale), 0, 1e3, ""),
 
       real("perturb.mass", AUVDIVE_REF(perturb.mass), 0.1, 10, "", true),
@@ -241,10 +216,7 @@ const std::vector<Field>& schema() {
       integer("render.width", AUVDIVE_REF(render.width), 16, 7680),
       integer("render.height", AUVDIVE_REF(render.height), 16, 4320),
       choice<RenderCamera>("render.camera", AUVDIVE_REF(render.camera),
-                           {{"side", RenderCamera::kSide},
-                            {"chase", RenderCamera::kChase},
-                            {"below", RenderCamera::kBelow},
-                            {"above", RenderCamera::kAbove}}),
+                           {"side", "chase", "below", "above"}),
   };
   return fields;
 }
@@ -323,7 +295,7 @@ void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::str
         for (const auto& c : f.choices) what += " '" + c + "'";
         fail_expected(source, f.path, what, n);
       }
-      f.set_choice(s, f.choice_values[it - f.choices.begin()]);
+      f.set_choice(s, static_cast<int>(it - f.choices.begin()));
       break;
     }
     case Kind::kBool: {

@@ -70,14 +70,5 @@ TEST(DiveModel, LinearizationForms) {
   EXPECT_TRUE((q.A * xl).isApprox(m.A * xl + m.g(xl), 1e-14));
 }
 
-TEST(DiveModel, ParsesLinearizationNames) {
-  Linearization l;
-  for (const char* name : {"paper", "taylor", "quasi-lpv"}) {
-    ASSERT_TRUE(parse_linearization(name, &l));
-    EXPECT_STREQ(linearization_name(l), name);
-  }
-  EXPECT_FALSE(parse_linearization("exact", &l));
-}
-
 }  // namespace
 }  // namespace auvdive

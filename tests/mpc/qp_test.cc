@@ -10,15 +10,7 @@
 namespace auvdive {
 namespace {
 
-TEST(QpBackendName, ParsesBothNamesAndRejectsOthers) {
-  QpBackend b = QpBackend::kHildreth;
-  ASSERT_TRUE(parse_qp_backend("active-set", &b));
-  EXPECT_EQ(b, QpBackend::kActiveSet);
-  ASSERT_TRUE(parse_qp_backend("hildreth", &b));
-  EXPECT_EQ(b, QpBackend::kHildreth);
-  EXPECT_FALSE(parse_qp_backend("qpoases", &b));
-  EXPECT_FALSE(parse_qp_backend("", &b));
-  EXPECT_FALSE(parse_qp_backend(nullptr, &b));
+TEST(QpBackendName, NamesEachBackend) {
   EXPECT_STREQ(qp_backend_name(QpBackend::kActiveSet), "active-set");
   EXPECT_STREQ(qp_backend_name(QpBackend::kHildreth), "hildreth");
   EXPECT_STREQ(make_qp_solver(QpBackend::kActiveSet)->name(), "active-set");

@@ -126,6 +126,16 @@ TEST(ScenarioTest, ChoicesBecomeEnumsAndBackToTheirNames) {
   EXPECT_EQ(choice_name("controller.type", s.controller.type), "npc");
   EXPECT_EQ(choice_name("waves.spectrum", s.waves.sea.spectrum), "jonswap");
   EXPECT_EQ(choice_name("duration", 0), "");  // not a choice key
+  // the controllers library names its enums as the scenario does
+  for (Linearization l : {Linearization::kPaper, Linearization::kTaylor, Linearization::kQuasiLpv}) {
+    EXPECT_EQ(choice_name("controller.linearization", l), linearization_name(l));
+  }
+  for (QpBackend b : {QpBackend::kActiveSet, QpBackend::kHildreth}) {
+    EXPECT_EQ(choice_name("controller.qp_solver", b), qp_backend_name(b));
+  }
+  for (SolveStatus st : {SolveStatus::kOptimal, SolveStatus::kExternal}) {
+    EXPECT_NE(std::string(solve_status_name(st)), "?");
+  }
   // the resolved text reads back to the same enums
   const Scenario back = parse_scenario(scenario_to_yaml(s), "back.yaml");
   EXPECT_EQ(scenario_to_yaml(back), scenario_to_yaml(s));
