@@ -1,12 +1,20 @@
 #include "src/report/plot.h"
 
 #include <plplot/plplot.h>
+#include <stdlib.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include "src/report/output_file.h"
 
 namespace auvdive::report {
 namespace {
@@ -122,12 +130,83 @@ Series histogram(const std::string& label, const std::vector<double>& values, in
 }
 
 bool write_png(const Figure& fig, const std::string& path, std::string* error) {
-  std::error_code ec;
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
   if (fig.panels.empty()) {
     if (error) *error = "figure has no panels: " + path;
     return false;
+  }
+  // PLplot ends the process (plexit) when it cannot open its output file,
+  // and does not check its writes: it draws into a file of its own in a
+  // fresh private directory, and the figure is then copied to path with
+  // every step checked, like any other output file.
+  try {
+    const auto parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) create_output_directory(parent.string());
+    // open the destination first: a path that cannot be written costs no drawing
+    OutputFile out(path);
+    out.check();
+    std::string png;
+    try {
+      png = draw_png(fig);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + ": " + e.what());
+    }
+    out.write(png);
+    out.close();
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+// A private directory for PLplot's file, removed with everything in it.
+class ScratchDirectory {
+ public:
+  ScratchDirectory() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "auvdive-plot-XXXXXX").string();
+    if (!::mkdtemp(tmpl.data())) {
+      throw std::runtime_error(
+          tmpl + ": cannot create a scratch directory for a figure: " + std::strerror(errno));
+    }
+    path_ = tmpl;
+  }
+  ~ScratchDirectory() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// The bytes of a file, if it is a whole PNG (signature and IEND chunk).
+std::string read_whole_png(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string bytes = ss.str();
+  static const std::string kSignature = "\x89PNG\r\n\x1a\n";
+  static const std::string kEnd("IEND\xae\x42\x60\x82", 8);
+  if (bytes.size() < kSignature.size() + kEnd.size() ||
+      bytes.compare(0, kSignature.size(), kSignature) != 0 ||
+      bytes.compare(bytes.size() - kEnd.size(), kEnd.size(), kEnd) != 0) {
+    throw std::runtime_error("PLplot did not write a whole PNG file (is the disk full?)");
+  }
+  return bytes;
+}
+
+}  // namespace
+
+std::string draw_png(const Figure& fig) {
+  const ScratchDirectory scratch;
+  const std::string path = scratch.path() + "/figure.png";
+  {
+    // the file PLplot will write exists and can be written before it opens it
+    OutputFile probe(path);
+    probe.close();
   }
   std::lock_guard<std::mutex> lock(plplot_lock());
 
@@ -232,11 +311,7 @@ bool write_png(const Figure& fig, const std::string& path, std::string* error) {
     }
   }
   plend();
-  if (!std::filesystem::exists(path)) {
-    if (error) *error = "PLplot wrote no file at " + path;
-    return false;
-  }
-  return true;
+  return read_whole_png(path);
 }
 
 }  // namespace auvdive::report

@@ -38,7 +38,13 @@ struct Figure {
 // A histogram as a step-line series over `bins` equal bins of the values.
 Series histogram(const std::string& label, const std::vector<double>& values, int bins);
 
-// Writes the figure; returns false and sets *error on failure.
+// Writes the figure; returns false and sets *error (naming path and the
+// reason) on failure. Never ends the process: PLplot draws into a private
+// scratch file, which is checked and copied to path with checked writes.
 bool write_png(const Figure& fig, const std::string& path, std::string* error);
+
+// The PNG file of the figure, drawn by PLplot in a scratch directory.
+// Throws std::runtime_error when PLplot did not produce a whole PNG.
+std::string draw_png(const Figure& fig);
 
 }  // namespace auvdive::report
