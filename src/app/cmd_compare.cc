@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "src/app/commands.h"
+#include "src/report/output_file.h"
 #include "src/sim/compare.h"
 
 namespace auvdive::app {
@@ -24,6 +25,10 @@ void register_compare(CLI::App& app, int* exit_code) {
       std::fputs(r.table.c_str(), stdout);
       for (const auto& f : r.files) std::printf("wrote %s\n", f.c_str());
       *exit_code = 0;
+    } catch (const OutputError& e) {
+      // a file that cannot be written is a run-time failure, not bad input
+      std::fprintf(stderr, "auvdive compare: %s\n", e.what());
+      *exit_code = 1;
     } catch (const std::runtime_error& e) {
       std::fprintf(stderr, "auvdive compare: %s\n", e.what());
       *exit_code = 2;

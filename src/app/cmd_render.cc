@@ -7,6 +7,7 @@
 
 #include "src/app/commands.h"
 #include "src/render/render_run.h"
+#include "src/sim/trajectory.h"
 
 namespace auvdive::app {
 
@@ -46,6 +47,13 @@ int render_command(const RenderArgs& a) {
   opt.ffmpeg = a.ffmpeg;
   opt.make_video = a.video;
   opt.quiet = a.quiet;
+  // a trajectory left by another run is not drawn as this scenario's
+  try {
+    check_trajectory_scenario(a.run_dir + "/trajectory.csv", a.run_dir + "/scenario.yaml");
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "auvdive render: %s\n", e.what());
+    return 2;
+  }
   return render::render_run_directory(a.run_dir, opt);
 }
 

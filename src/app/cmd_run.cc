@@ -7,6 +7,7 @@
 #include "src/app/commands.h"
 #include "src/render/render_run.h"
 #include "src/sim/run.h"
+#include "src/sim/run_directory.h"
 #include "src/sim/scenario.h"
 
 namespace auvdive::app {
@@ -44,7 +45,7 @@ int run_command(const RunArgs& a) {
                         s.plant.type + "' (expected 'mujoco')");
   }
   RunOptions opt;
-  opt.out_dir = a.out.empty() ? "renders/" + s.name : a.out;
+  opt.out_dir = a.out.empty() ? default_output_directory(a.scenario, s.name) : a.out;
   opt.quiet = a.quiet;
   opt.progress_label = s.name;
   const RunOutcome r = execute_run(s, opt);

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "src/app/commands.h"
+#include "src/sim/run_directory.h"
 #include "src/sim/sweep.h"
 
 namespace auvdive::app {
@@ -85,7 +86,7 @@ int sweep_command(const SweepArgs& a) {
   opt.jobs =
       a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!a.shard.empty()) parse_shard(a.shard, &opt.shard_index, &opt.shard_count);
-  opt.out_dir = a.out.empty() ? "renders/" + sw.name : a.out;
+  opt.out_dir = a.out.empty() ? default_output_directory(a.sweep, sw.name) : a.out;
   opt.quiet = a.quiet;
   const SweepOutcome r = run_sweep(sw, opt);
 
@@ -105,11 +106,12 @@ int sweep_command(const SweepArgs& a) {
   if (r.errors > 0) {
     std::fprintf(
         stderr,
-        "auvdive sweep: %ld runs could not be run (status \"error: ...\" in %s/runs.jsonl)\n",
+        "auvdive sweep: %ld runs could not be run (status \"error: ...\" in %s/runs.jsonl; "
+        "they are run again when the sweep is resumed)\n",
         r.errors, opt.out_dir.c_str());
     return 1;
   }
-  return 0;
+  return r.figure_error.empty() ? 0 : 1;
 }
 
 void register_sweep(CLI::App& app, int* exit_code) {
@@ -153,7 +155,14 @@ int merge_command(const MergeArgs& a) {
     print_rates(s);
     std::printf("  wrote %s\n", a.out.c_str());
   }
-  return 0;
+  if (r.errors > 0) {
+    std::fprintf(stderr,
+                 "auvdive merge: %ld runs could not be run (status \"error: ...\" in "
+                 "%s/runs.jsonl)\n",
+                 r.errors, a.out.c_str());
+    return 1;
+  }
+  return r.figure_error.empty() ? 0 : 1;
 }
 
 void register_merge(CLI::App& app, int* exit_code) {

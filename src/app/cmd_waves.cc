@@ -24,8 +24,10 @@
 #include "src/app/commands.h"
 #include "src/ocean/realized_spectrum.h"
 #include "src/ocean/wave_probe.h"
+#include "src/report/output_file.h"
 #include "src/report/plot.h"
 #include "src/sim/ocean_setup.h"
+#include "src/sim/run_directory.h"
 #include "src/sim/scenario.h"
 
 namespace auvdive::app {
@@ -61,7 +63,8 @@ int waves_command(const WavesArgs& a) {
   for (const auto& text : a.sets) overrides.push_back(parse_override(text));
   const Scenario s = load_scenario(a.scenario, overrides);
   const double duration = a.duration > 0.0 ? a.duration : s.duration;
-  const std::string out = a.out.empty() ? "renders/waves-" + s.name : a.out;
+  const std::string out =
+      a.out.empty() ? default_output_directory(a.scenario, s.name, "waves-") : a.out;
 
   // The sea and the load the paper plant would be given.
   const auto waves = make_wave_field(s);
@@ -100,20 +103,18 @@ int waves_command(const WavesArgs& a) {
   const double realized_peak = estimate_peak_frequency(realized);
 
   // waves.csv
-  fs::create_directories(fs::path(out) / "figures");
+  // every file is attempted; the failures are reported together (exit 1)
+  OutputFailures failures;
+  failures.attempt([&] { create_output_directory(out); });
   {
-    std::ofstream csv(fs::path(out) / "waves.csv");
-    csv << "t,elevation,wave_heave_force,wave_pitch_moment\n";
+    std::string csv = "t,elevation,wave_heave_force,wave_pitch_moment\n";
     char row[160];
     for (std::size_t i = 0; i < t.size(); ++i) {
       std::snprintf(row, sizeof row, "%.10g,%.10g,%.10g,%.10g\n", t[i], eta[i], force[i],
                     moment[i]);
-      csv << row;
+      csv += row;
     }
-    if (!csv) {
-      std::fprintf(stderr, "auvdive waves: cannot write %s/waves.csv\n", out.c_str());
-      return 1;
-    }
+    failures.attempt([&] { write_output_file((fs::path(out) / "waves.csv").string(), csv); });
   }
 
   // waves.json
@@ -157,14 +158,8 @@ int waves_command(const WavesArgs& a) {
   j["pitch_moment_max_abs"] = max_abs(moment);
   j["load_mapping"] = s.waves.load_mapping;
   j["load_scale"] = s.waves.load_scale;
-  {
-    std::ofstream f(fs::path(out) / "waves.json");
-    f << j.dump(2) << "\n";
-    if (!f) {
-      std::fprintf(stderr, "auvdive waves: cannot write %s/waves.json\n", out.c_str());
-      return 1;
-    }
-  }
+  failures.attempt(
+      [&] { write_output_file((fs::path(out) / "waves.json").string(), j.dump(2) + "\n"); });
 
   // Figures: the paper's Fig. 3, and the spectra.
   std::string error;
@@ -178,8 +173,7 @@ int waves_command(const WavesArgs& a) {
       {"Pitch moment M (nose-up +)", "M [N m]", {{"M_wave", t, moment}}, {}, false});
   loads.panels.push_back({"Elevation at the vehicle", "eta [m]", {{"eta", t, eta}}, {}, false});
   if (!report::write_png(loads, (fs::path(out) / "figures" / "wave_loads.png").string(), &error)) {
-    std::fprintf(stderr, "auvdive waves: %s\n", error.c_str());
-    return 1;
+    failures.add(error);
   }
   report::Figure spectra;
   spectra.title = s.name + ": target and realized spectra (an hour at a fixed point, Welch)";
@@ -204,7 +198,12 @@ int waves_command(const WavesArgs& a) {
   spectra.panels.push_back({"Spectral density (log)", "S [m^2 s/rad]", {tgt, est}, {}, true});
   if (!report::write_png(spectra, (fs::path(out) / "figures" / "wave_spectrum.png").string(),
                          &error)) {
-    std::fprintf(stderr, "auvdive waves: %s\n", error.c_str());
+    failures.add(error);
+  }
+  if (!failures.empty()) {
+    for (const std::string& m : failures.messages()) {
+      std::fprintf(stderr, "auvdive waves: %s\n", m.c_str());
+    }
     return 1;
   }
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "controllers/dive_model/units.h"
+#include "src/report/output_file.h"
 #include "src/report/plot.h"
 #include "src/sim/csv_table.h"
 #include "src/sim/metrics.h"
@@ -74,8 +75,9 @@ CompareResult compare_runs(const std::vector<std::string>& run_dirs, const std::
   if (run_dirs.empty()) throw std::runtime_error("compare: no run directories given");
   std::vector<RunData> runs;
   for (const auto& d : run_dirs) runs.push_back(load_run(d));
-  fs::create_directories(out_dir);
+  create_output_directory(out_dir);
   CompareResult result;
+  OutputFailures failures;  // each file is attempted; the failures are thrown at the end
 
   using report::Figure;
   using report::Panel;
@@ -98,8 +100,11 @@ CompareResult compare_runs(const std::vector<std::string>& run_dirs, const std::
   f4.panels = {depth, pitch};
   std::string err;
   const std::string fig4 = out_dir + "/fig4_depth_pitch.png";
-  if (!report::write_png(f4, fig4, &err)) throw std::runtime_error(err);
-  result.files.push_back(fig4);
+  if (report::write_png(f4, fig4, &err)) {
+    result.files.push_back(fig4);
+  } else {
+    failures.add(err);
+  }
 
   // Fig. 5: bow and stern elevators
   Figure f5;
@@ -114,8 +119,11 @@ CompareResult compare_runs(const std::vector<std::string>& run_dirs, const std::
   }
   f5.panels = {bow, stern};
   const std::string fig5 = out_dir + "/fig5_elevators.png";
-  if (!report::write_png(f5, fig5, &err)) throw std::runtime_error(err);
-  result.files.push_back(fig5);
+  if (report::write_png(f5, fig5, &err)) {
+    result.files.push_back(fig5);
+  } else {
+    failures.add(err);
+  }
 
   // the metrics table
   std::ostringstream md;
@@ -139,8 +147,11 @@ CompareResult compare_runs(const std::vector<std::string>& run_dirs, const std::
   }
   result.table = md.str();
   const std::string table = out_dir + "/metrics.md";
-  std::ofstream(table) << result.table;
-  result.files.push_back(table);
+  failures.attempt([&] {
+    write_output_file(table, result.table);
+    result.files.push_back(table);
+  });
+  failures.throw_if_any();
   return result;
 }
 

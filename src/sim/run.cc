@@ -3,14 +3,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "controllers/dive_model/units.h"
 #include "src/physics/mujoco_plant.h"
+#include "src/report/output_file.h"
 #include "src/report/plot.h"
 #include "src/sim/components.h"
 #include "src/sim/ocean_setup.h"
 #include "src/sim/progress.h"
+#include "src/sim/run_directory.h"
 #include "src/sim/trajectory.h"
 
 namespace auvdive {
@@ -228,20 +229,22 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
 
 RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   RunOutcome out;
+  OutputFailures failures;  // every file is attempted; the failures are thrown at the end
+  std::string scenario_yaml;
   const std::shared_ptr<const ocean::WaveField> waves = make_wave_field(s);
   LoopParts parts = make_loop_parts(s, waves);
 
-  std::ofstream log;
+  OutputFile log;
   if (!opt.out_dir.empty()) {
-    fs::create_directories(opt.out_dir);
+    prepare_run_directory(opt.out_dir);
     // the resolved scenario names the model by its full path, so that the
     // run directory can be re-rendered from anywhere
     Scenario resolved = s;
     if (s.plant.type == "mujoco") resolved.plant.model = fs::absolute(s.model_path()).string();
-    std::ofstream(opt.out_dir + "/scenario.yaml") << scenario_to_yaml(resolved);
+    scenario_yaml = scenario_to_yaml(resolved);
+    failures.attempt([&] { write_output_file(opt.out_dir + "/scenario.yaml", scenario_yaml); });
     log.open(opt.out_dir + "/log.csv");
-    if (!log) throw std::runtime_error("cannot write " + opt.out_dir + "/log.csv");
-    log << log_csv_header();
+    log.write(log_csv_header());
   }
 
   // MuJoCo runs also record the trajectory (qpos at the render frame rate),
@@ -249,8 +252,12 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   std::unique_ptr<TrajectoryWriter> trajectory;
   if (auto* mj = dynamic_cast<physics::MujocoPlant*>(parts.plant.get());
       mj && !opt.out_dir.empty()) {
-    trajectory = std::make_unique<TrajectoryWriter>(opt.out_dir + "/trajectory.csv", s.render.fps,
-                                                    mj->model()->nq);
+    failures.attempt([&] {
+      trajectory = std::make_unique<TrajectoryWriter>(opt.out_dir + "/trajectory.csv", s.render.fps,
+                                                      mj->model()->nq, scenario_yaml);
+    });
+  }
+  if (auto* mj = dynamic_cast<physics::MujocoPlant*>(parts.plant.get()); mj && trajectory) {
     const ReferenceFn reference = make_reference(s);
     mj->set_step_callback([mj, &trajectory, reference](const mjModel*, const mjData* d) {
       if (!trajectory->due(d->time)) return;
@@ -264,7 +271,7 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
 
   ProgressBar bar(opt.progress_label, s.duration, opt.quiet);
   LoopHooks hooks;
-  if (log.is_open()) hooks.on_row = [&](const LogRow& r) { log << log_csv_row(r); };
+  if (log.is_open()) hooks.on_row = [&](const LogRow& r) { log.write(log_csv_row(r)); };
   hooks.on_progress = [&](double t) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "t = %.1f / %.1f s", t, s.duration);
@@ -272,8 +279,8 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   };
   out.loop = run_closed_loop(s, parts, hooks);
   bar.finish(out.loop.ok ? "done" : "stopped");
-  if (log.is_open()) log.close();
-  if (trajectory) trajectory->flush();
+  if (log.is_open()) failures.attempt([&] { log.close(); });
+  if (trajectory) failures.attempt([&] { trajectory->close(); });
 
   out.ok = out.loop.ok;
   out.status = out.loop.status;
@@ -281,20 +288,23 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   out.summary = make_summary(s, out.loop, out.metrics);
 
   if (!opt.out_dir.empty()) {
-    std::ofstream timing(opt.out_dir + "/timing.csv");
-    timing << "t,solve_time_us\n";
+    std::string timing = "t,solve_time_us\n";
     for (const LogRow& r : out.loop.rows) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.10g,%.3f\n", r.t, r.solve_time_us);
-      timing << buf;
+      timing += buf;
     }
+    failures.attempt([&] { write_output_file(opt.out_dir + "/timing.csv", timing); });
     if (opt.figures) {
       std::string err;
       if (!write_run_figures(s, out.loop.rows, opt.out_dir, &err)) {
         out.summary["figures_error"] = err;
+        failures.add(err);
       }
     }
-    std::ofstream(opt.out_dir + "/summary.json") << out.summary.dump(2) << "\n";
+    failures.attempt(
+        [&] { write_output_file(opt.out_dir + "/summary.json", out.summary.dump(2) + "\n"); });
+    failures.throw_if_any();
   }
   return out;
 }

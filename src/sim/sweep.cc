@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -303,6 +304,76 @@ std::string emit_sweep(const Sweep& sw, bool with_runs) {
   return std::string(e.c_str()) + "\n";
 }
 
+// ---- inputs ---------------------------------------------------------------------
+
+constexpr const char* kInputLine = "# input ";
+
+std::string input_lines(const Sweep& sw) {
+  std::string text;
+  for (const auto& [name, hash] : sw.inputs) text += kInputLine + name + " " + hash + "\n";
+  return text;
+}
+
+// The "# input NAME HASH" lines of a sweep.yaml written by a sweep.
+bool recorded_inputs(const std::string& text, std::map<std::string, std::string>* out) {
+  std::istringstream in(text);
+  bool any = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.compare(0, std::strlen(kInputLine), kInputLine) != 0) continue;
+    const std::string rest = line.substr(std::strlen(kInputLine));
+    const auto space = rest.rfind(' ');
+    if (space == std::string::npos) continue;
+    (*out)[rest.substr(0, space)] = rest.substr(space + 1);
+    any = true;
+  }
+  return any;
+}
+
+std::string content_hash(const std::string& path, std::string* text) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return "missing";
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (!in) return "missing";
+  *text = ss.str();
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a64(*text)));
+  return buf;
+}
+
+// A model file and the files it names (file="..."), relative to its
+// directory, included XML files followed to a few levels.
+void add_model_inputs(const std::string& name, const fs::path& path, int depth, Sweep* sw) {
+  if (sw->inputs.count(name)) return;
+  std::string text;
+  sw->inputs[name] = content_hash(path.string(), &text);
+  sw->input_paths[name] = path.string();
+  if (depth >= 4) return;
+  static const std::regex kFile("\\bfile\\s*=\\s*\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), kFile);
+       it != std::sregex_iterator(); ++it) {
+    const std::string ref = (*it)[1];
+    const fs::path p = fs::path(ref).is_absolute() ? fs::path(ref) : path.parent_path() / ref;
+    add_model_inputs(name + ":" + ref, p, depth + 1, sw);
+  }
+}
+
+// The model files the runs of the sweep can read: the base's (when MuJoCo
+// runs are possible) and every value of a swept plant.model.
+void find_inputs(const Scenario& base, Sweep* sw) {
+  bool mujoco = base.plant.type == "mujoco";
+  for (const SweepParameter& p : sw->parameters) mujoco = mujoco || p.key == "plant.type";
+  if (mujoco) add_model_inputs(base.plant.model, base.model_path(), 0, sw);
+  for (const SweepParameter& p : sw->parameters) {
+    if (p.key != "plant.model") continue;
+    for (const std::string& v : p.values) {
+      const Scenario s = parse_scenario(sw->base_yaml, sw->base_source, {{"plant.model", v}});
+      add_model_inputs(s.plant.model, s.model_path(), 0, sw);
+    }
+  }
+}
+
 // ---- draws ----------------------------------------------------------------------
 
 double uniform01(std::uint64_t& state) {
@@ -441,13 +512,14 @@ long Sweep::grid_points() const {
 }
 
 std::string Sweep::canonical_yaml() const {
-  return emit_sweep(*this, true);
+  return input_lines(*this) + emit_sweep(*this, true);
 }
 
 std::string Sweep::fingerprint() const {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx",
-                static_cast<unsigned long long>(fnv1a64(emit_sweep(*this, false))));
+  std::snprintf(
+      buf, sizeof buf, "%016llx",
+      static_cast<unsigned long long>(fnv1a64(input_lines(*this) + emit_sweep(*this, false))));
   return buf;
 }
 
@@ -505,13 +577,16 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
   if (base.IsDefined() && base.IsScalar() && !base.Scalar().empty()) {
     fs::path p(base.Scalar());
     if (p.is_relative() && !source.empty()) p = fs::path(source).parent_path() / p;
-    std::ifstream in(p);
-    if (!in) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+      throw ScenarioError(source + ": base: " + p.string() +
+                          " is a directory, not a scenario file");
+    }
+    try {
+      base_text = read_input_file(p.string(), "scenario file");
+    } catch (const ScenarioError&) {
       throw ScenarioError(source + ": base: cannot open the scenario file " + p.string());
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    base_text = ss.str();
     sw.base_source = p.string();
   } else if (base.IsDefined() && base.IsMap()) {
     base_text = YAML::Dump(base);
@@ -522,8 +597,10 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
                   "a scenario file (relative to the sweep file) or a mapping of scenario keys",
                   base);
   }
+  Scenario base_scenario;
   try {
-    sw.base_yaml = scenario_to_yaml(parse_scenario(base_text, sw.base_source, sw.base_overrides));
+    base_scenario = parse_scenario(base_text, sw.base_source, sw.base_overrides);
+    sw.base_yaml = scenario_to_yaml(base_scenario);
   } catch (const ScenarioError& e) {
     // name the key as the user wrote it: --set base.KEY, or base.KEY inline
     std::string m = e.what();
@@ -565,6 +642,9 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
   // pass criteria
   if (root["pass"].IsDefined() && !root["pass"].IsNull())
     parse_pass(root["pass"], source, &sw.pass);
+
+  // the content of the model files: as recorded, or as the files are now
+  if (!recorded_inputs(yaml_text, &sw.inputs)) find_inputs(base_scenario, &sw);
   return sw;
 }
 
@@ -687,6 +767,74 @@ PassVerdict judge_run(const SweepPass& pass, const std::string& status,
   }
   v.pass = v.failed.empty();
   return v;
+}
+
+namespace {
+
+ordered_json record_head(const SweepRun& run);
+
+}  // namespace
+
+std::string check_sweep_record(const Sweep& sw, const nlohmann::ordered_json& record) {
+  const long index = record.value("index", -1L);
+  if (index < 0 || index >= sw.total_runs()) return "";
+  SweepRun run;
+  try {
+    run = make_sweep_run(sw, index);
+  } catch (const ScenarioError& e) {
+    return std::string("the sweep cannot draw it: ") + e.what();
+  }
+  const ordered_json head = record_head(run);
+  for (const char* key : {"draw", "point", "seed", "controller", "parameters"}) {
+    const auto it = record.find(key);
+    if (it == record.end()) return std::string("no '") + key + "'";
+    if (*it != head[key]) {
+      return std::string("'") + key + "' is " + it->dump() + ", the sweep draws " +
+             head[key].dump() + " for run " + std::to_string(index);
+    }
+  }
+  const auto status = record.find("status");
+  const auto metrics = record.find("metrics");
+  if (status == record.end() || !status->is_string()) return "no 'status' string";
+  if (metrics == record.end() || !metrics->is_object()) return "no 'metrics' object";
+  const PassVerdict v = judge_run(sw.pass, status->get<std::string>(), *metrics);
+  const bool error = status->get<std::string>().compare(0, 6, "error:") == 0;
+  if (!error) {
+    if (record.value("pass", !v.pass) != v.pass) {
+      return "'pass' is " + record["pass"].dump() + ", its status and metrics give " +
+             (v.pass ? "true" : "false");
+    }
+    if (record.value("failed", ordered_json()) != ordered_json(v.failed)) {
+      return "'failed' is " + record.value("failed", ordered_json()).dump() +
+             ", its status and metrics give " + ordered_json(v.failed).dump();
+    }
+  } else if (record.value("pass", true) != false) {
+    return "'pass' is not false for a run that could not be run";
+  }
+  return "";
+}
+
+void check_sweep_inputs(const Sweep& recorded, const Sweep& current, const std::string& dir) {
+  for (const auto& [name, hash] : current.inputs) {
+    const auto it = recorded.inputs.find(name);
+    const std::string path = current.input_paths.count(name) ? current.input_paths.at(name) : name;
+    if (it == recorded.inputs.end()) {
+      throw ScenarioError(dir + " was started without the model file " + path +
+                          " (the sweep's models differ); choose another --out");
+    }
+    if (it->second != hash) {
+      throw ScenarioError(path + " (" + name + ") changed since " + dir +
+                          " was started (content fnv1a64 " + it->second + ", now " + hash +
+                          "): resuming would mix two vehicles; restore the file or choose "
+                          "another --out");
+    }
+  }
+  for (const auto& [name, hash] : recorded.inputs) {
+    if (!current.inputs.count(name)) {
+      throw ScenarioError(dir + " was started with the model file " + name +
+                          ", which this sweep does not read; choose another --out");
+    }
+  }
 }
 
 namespace {

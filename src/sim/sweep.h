@@ -96,7 +96,16 @@ struct Sweep {
   bool base_inline = false;  // the base is a mapping in the sweep file, not a path
   std::vector<Override> base_overrides;  // --set base.KEY=V, as scenario overrides
   std::vector<std::string> sets;         // every --set it was parsed with, as given
-  long runs = 1;                         // draws per grid point
+  // The content of the files the runs read besides the sweep and base
+  // files (the MJCF model and the files it names with file="..."): the
+  // name as the scenario gives it (an included file as "MODEL:FILE") ->
+  // 16 hex digits of fnv1a64 over the bytes ("missing" if it cannot be
+  // read). canonical_yaml() records them as "# input NAME HASH" lines, and
+  // parsing such a sweep.yaml restores the recorded values instead of
+  // reading the files again, so a results directory keeps what it ran with.
+  std::map<std::string, std::string> inputs;
+  std::map<std::string, std::string> input_paths;  // name -> the file read (for messages)
+  long runs = 1;                                   // draws per grid point
   std::uint64_t seed = 1;
   std::vector<SweepParameter> parameters;  // in file order
   SweepPass pass;
@@ -107,7 +116,8 @@ struct Sweep {
   // The resolved sweep as YAML (inline base, every default written out).
   std::string canonical_yaml() const;
   // The identity of the sweep: 16 hex digits of fnv1a64 over
-  // canonical_yaml() without `runs` (more draws extend the same sweep).
+  // canonical_yaml() without `runs` (more draws extend the same sweep),
+  // the inputs' content included.
   std::string fingerprint() const;
 };
 
@@ -163,6 +173,18 @@ double sweep_metric(const nlohmann::ordered_json& metrics, const std::string& pa
 PassVerdict judge_run(const SweepPass& pass, const std::string& status,
                       const nlohmann::ordered_json& metrics);
 
+// "" if a runs.jsonl record is what the sweep draws for its index (draw,
+// point, seed, controller and drawn parameters as make_sweep_run gives
+// them, pass and failed as judge_run gives them for its status and
+// metrics); otherwise what differs. A record of an index outside the
+// sweep is not checked.
+std::string check_sweep_record(const Sweep& sw, const nlohmann::ordered_json& record);
+
+// Throws ScenarioError naming the file and the first input whose content
+// differs between the recorded sweep (a results directory's sweep.yaml)
+// and the current one.
+void check_sweep_inputs(const Sweep& recorded, const Sweep& current, const std::string& dir);
+
 // The runs.jsonl object of a finished run: index, draw, point, seed,
 // controller, parameters, status, pass, failed, metrics (the summary
 // without wall-clock fields, so that it is reproducible).
@@ -180,6 +202,7 @@ using SweepRecords = std::map<long, nlohmann::ordered_json>;
 struct RunsFile {
   SweepRecords records;
   std::vector<std::string> lines;  // the valid lines as read (file order, no newline)
+  std::map<long, long> line_of;    // run index -> its line number in the file (1-based)
   bool dropped_tail = false;       // the last line was incomplete or not JSON
 };
 
@@ -233,7 +256,9 @@ struct SweepOutcome {
   long shard_runs = 0;   // runs in this shard
   long resumed = 0;      // found in runs.jsonl
   long executed = 0;     // run now
-  long errors = 0;       // runs that threw (recorded with an "error: ..." status)
+  long retried = 0;      // error records found in runs.jsonl and run again
+  long errors = 0;       // records in the directory with an "error: ..." status (a run that
+                         // threw), after this invocation: not only this invocation's
   SweepRecords records;  // everything in the directory after the sweep
   nlohmann::ordered_json summary;
   double wall_time_s = 0;
@@ -243,7 +268,10 @@ struct SweepOutcome {
 // Runs the sweep's missing runs of the shard on opt.jobs threads into
 // opt.out_dir: sweep.yaml, runs.jsonl (appended and flushed per run, in
 // completion order), then summary.csv, summary.json and figures of all the
-// directory's records. Resumes a directory of the same sweep (fingerprint);
+// directory's records. Holds the directory's lock (sweep_lock.h) while it
+// writes. Resumes a directory of the same sweep (fingerprint), running
+// again the shard's runs recorded with an "error: ..." status (their
+// records are taken out of runs.jsonl first);
 // throws ScenarioError for a directory of another sweep, a bad shard or
 // job count, or a run whose scenario does not validate or build (checked
 // before any run starts).

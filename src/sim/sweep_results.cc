@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "controllers/dive_model/units.h"
+#include "src/report/output_file.h"
 #include "src/report/plot.h"
 #include "src/sim/metrics.h"
 #include "src/sim/sweep.h"
@@ -122,8 +123,7 @@ double elevator_travel_deg(const ordered_json& rec) {
 
 void write_csv(const Sweep& sw, const std::vector<const ordered_json*>& recs,
                const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  std::ostringstream out;
   const std::vector<std::string> params = parameter_columns(sw);
   out << "index,draw,point,seed,controller,status,pass,failed";
   for (const auto& p : params) out << "," << csv_field(p);
@@ -148,6 +148,7 @@ void write_csv(const Sweep& sw, const std::vector<const ordered_json*>& recs,
     }
     out << "\n";
   }
+  write_output_file(path, out.str());
 }
 
 // Step-line histograms of one quantity per group, over shared bins from
@@ -302,10 +303,15 @@ bool write_figures(const Sweep& sw, const std::vector<const ordered_json*>& recs
 
 RunsFile read_runs_jsonl(const std::string& path) {
   RunsFile rf;
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (!fs::exists(st)) return rf;
+  if (!fs::is_regular_file(st)) throw ScenarioError(path + ": not a regular file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) return rf;
+  if (!in) throw ScenarioError(path + ": cannot open");
   std::stringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw ScenarioError(path + ": cannot read");
   const std::string text = ss.str();
 
   // complete lines end in '\n'; what follows the last one was cut short
@@ -343,19 +349,15 @@ RunsFile read_runs_jsonl(const std::string& path) {
       continue;
     }
     rf.lines.push_back(line);
+    rf.line_of[index] = static_cast<long>(i + 1);
   }
   return rf;
 }
 
 void write_runs_jsonl(const SweepRecords& records, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    for (const auto& [index, rec] : records) out << rec.dump() << "\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  fs::rename(tmp, path);
+  std::string text;
+  for (const auto& [index, rec] : records) text += rec.dump() + "\n";
+  replace_output_file(path, text);
 }
 
 // ---- summary ------------------------------------------------------------------------
@@ -521,20 +523,20 @@ nlohmann::ordered_json sweep_summary(const Sweep& sw, const SweepRecords& record
 
 bool write_sweep_results(const Sweep& sw, const SweepRecords& records, const std::string& dir,
                          const SweepInvocation& inv, std::string* error) {
-  fs::create_directories(dir);
+  create_output_directory(dir);
   const std::vector<const ordered_json*> recs = in_range(sw, records);
-  write_csv(sw, recs, dir + "/summary.csv");
-  {
-    std::ofstream out(dir + "/summary.json");
-    out << sweep_summary(sw, records, inv).dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + dir + "/summary.json");
-  }
+  // the tables and the figures are each attempted; a table that cannot be
+  // written is thrown after the figures were tried
+  OutputFailures failures;
+  failures.attempt([&] { write_csv(sw, recs, dir + "/summary.csv"); });
+  failures.attempt([&] {
+    write_output_file(dir + "/summary.json", sweep_summary(sw, records, inv).dump(2) + "\n");
+  });
   std::string err;
-  if (!write_figures(sw, recs, dir, &err)) {
-    if (error) *error = err;
-    return false;
-  }
-  return true;
+  const bool figures_ok = write_figures(sw, recs, dir, &err);
+  if (!figures_ok && error) *error = err;
+  failures.throw_if_any();
+  return figures_ok;
 }
 
 }  // namespace auvdive

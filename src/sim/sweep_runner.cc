@@ -9,10 +9,12 @@
 #include <sstream>
 #include <thread>
 
+#include "src/report/output_file.h"
 #include "src/sim/components.h"
 #include "src/sim/ocean_setup.h"
 #include "src/sim/progress.h"
 #include "src/sim/sweep.h"
+#include "src/sim/sweep_lock.h"
 
 namespace auvdive {
 namespace {
@@ -29,9 +31,7 @@ std::string read_text(const fs::path& p) {
 }
 
 void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + p.string());
+  write_output_file(p.string(), text);
 }
 
 // The sweep a results directory holds (its sweep.yaml), if any.
@@ -69,6 +69,24 @@ std::vector<const SweepRun*> structural_variants(const Sweep& sw,
   return out;
 }
 
+// Every record is what the sweep draws for its index: a record that was
+// altered (or written by another sweep) is not trusted.
+void check_records(const Sweep& sw, const RunsFile& rf, const std::string& path) {
+  for (const auto& [index, rec] : rf.records) {
+    const std::string bad = check_sweep_record(sw, rec);
+    if (!bad.empty()) {
+      const auto line = rf.line_of.find(index);
+      throw ScenarioError(path + ": line " +
+                          std::to_string(line == rf.line_of.end() ? 0 : line->second) + ": " + bad +
+                          "; the record was altered or belongs to another sweep");
+    }
+  }
+}
+
+bool is_error_record(const ordered_json& rec) {
+  return rec.value("status", "").compare(0, 6, "error:") == 0;
+}
+
 std::string pass_text(long done, long passed) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "pass %.1f %%", done > 0 ? 100.0 * passed / done : 0.0);
@@ -89,10 +107,13 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
   if (opt.out_dir.empty()) throw ScenarioError("--out: a results directory is required");
   const fs::path dir(opt.out_dir);
   const fs::path runs_path = dir / "runs.jsonl";
+  // one writer: the lock is held until the results are written
+  const SweepDirectoryLock lock_dir(opt.out_dir);
 
   // a directory of another sweep is not resumed
   Sweep existing;
   if (read_dir_sweep(dir, &existing)) {
+    check_sweep_inputs(existing, sw, opt.out_dir);
     if (existing.fingerprint() != sw.fingerprint()) {
       throw ScenarioError(opt.out_dir + " holds results of another sweep (fingerprint " +
                           existing.fingerprint() + ", this sweep " + sw.fingerprint() +
@@ -105,34 +126,47 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
 
   // what is done already; an interrupted last line is cut off
   RunsFile done = read_runs_jsonl(runs_path.string());
+  check_records(sw, done, runs_path.string());
   SweepOutcome outcome;
   outcome.records = done.records;
 
+  // runs that could not be run (status "error: ...", e.g. a model file
+  // that was briefly missing) are run again
   std::vector<long> pending;
+  std::set<long> retried;
   for (long i = opt.shard_index - 1; i < sw.total_runs(); i += opt.shard_count) {
     ++outcome.shard_runs;
-    if (done.records.count(i)) {
-      ++outcome.resumed;
-    } else {
+    const auto it = done.records.find(i);
+    if (it == done.records.end()) {
       pending.push_back(i);
+    } else if (is_error_record(it->second)) {
+      pending.push_back(i);
+      retried.insert(i);
+    } else {
+      ++outcome.resumed;
     }
   }
+  outcome.retried = static_cast<long>(retried.size());
 
   // every scenario validated, every kind of run built once, before any runs
   const std::vector<SweepRun> runs = validate_sweep_runs(sw, pending);
   for (const SweepRun* r : structural_variants(sw, runs)) preflight(sw, *r);
 
-  fs::create_directories(dir);
+  create_output_directory(dir.string());
   write_text(dir / "sweep.yaml", sw.canonical_yaml());
-  if (done.dropped_tail) {
+  if (done.dropped_tail || !retried.empty()) {
+    // without the cut last line and the records of the runs run again
     std::string text;
-    for (const std::string& line : done.lines) text += line + "\n";
-    write_text(dir / "runs.jsonl.tmp", text);
-    fs::rename(dir / "runs.jsonl.tmp", runs_path);
+    for (const std::string& line : done.lines) {
+      const long index = ordered_json::parse(line).at("index").get<long>();
+      if (!retried.count(index)) text += line + "\n";
+    }
+    replace_output_file(runs_path.string(), text);
+    for (long i : retried) outcome.records.erase(i);
   }
 
-  std::FILE* log = std::fopen(runs_path.c_str(), "ab");
-  if (!log) throw std::runtime_error("cannot append to " + runs_path.string());
+  OutputFile log(runs_path.string(), OutputFile::Mode::kAppend);
+  log.check();
 
   // the pool: each thread takes the next pending run, runs it without
   // files, and appends its record (one write, flushed) under the lock
@@ -156,12 +190,13 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
       }
       const std::string line = rec.dump() + "\n";
       std::lock_guard<std::mutex> guard(lock);
-      if (std::fwrite(line.data(), 1, line.size(), log) != line.size() || std::fflush(log) != 0) {
+      log.write(line);
+      log.flush();
+      if (!log.ok()) {
         io_failed = true;
         return;
       }
       const bool ok = rec.value("pass", false);
-      if (rec.value("status", "").compare(0, 6, "error:") == 0) ++outcome.errors;
       outcome.records[run.index] = std::move(rec);
       ++finished;
       passed += ok ? 1 : 0;
@@ -175,11 +210,12 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
-  std::fclose(log);
   bar.finish(std::to_string(finished) + "/" + std::to_string(runs.size()) + " runs, " +
              pass_text(finished, passed));
-  if (io_failed) throw std::runtime_error("cannot append to " + runs_path.string());
+  log.close();  // throws OutputError naming runs.jsonl if a record could not be written
   outcome.executed = finished;
+  // the errors of every run in the directory, not only of this invocation
+  for (const auto& [index, rec] : outcome.records) outcome.errors += is_error_record(rec) ? 1 : 0;
 
   // the tables and figures from all records, sorted by index
   outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
@@ -232,11 +268,14 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
                         "into it, or choose another --out");
   }
 
+  const SweepDirectoryLock lock_dir(out_dir);
+
   // the union of the records; one index twice must be the same run
   SweepOutcome outcome;
   std::map<long, std::string> origin;
   for (const std::string& d : dirs) {
     const RunsFile rf = read_runs_jsonl((fs::path(d) / "runs.jsonl").string());
+    check_records(sw, rf, (fs::path(d) / "runs.jsonl").string());
     for (const auto& [index, rec] : rf.records) {
       const auto [it, inserted] = outcome.records.emplace(index, rec);
       if (!inserted && it->second.dump() != rec.dump()) {
@@ -248,8 +287,9 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
   }
   outcome.shard_runs = sw.total_runs();
   outcome.resumed = static_cast<long>(outcome.records.size());
+  for (const auto& [index, rec] : outcome.records) outcome.errors += is_error_record(rec) ? 1 : 0;
 
-  fs::create_directories(out_dir);
+  create_output_directory(out_dir);
   write_text(fs::path(out_dir) / "sweep.yaml", sw.canonical_yaml());
   write_runs_jsonl(outcome.records, (fs::path(out_dir) / "runs.jsonl").string());
   outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();

@@ -4,14 +4,19 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
+
+#include "src/sim/sweep.h"
 
 namespace auvdive {
 namespace {
 
 constexpr const char* kTailColumns[] = {"depth", "pitch", "bow", "stern", "depth_ref", "pitch_ref"};
 constexpr int kTailCount = 6;
+constexpr const char* kFingerprintLine = "# scenario.yaml fnv1a64 ";
 
 // Frame times are compared with a small slack so that t = k / fps computed
 // by adding steps of dt still counts as reaching frame k.
@@ -40,26 +45,28 @@ std::vector<std::string> split_fields(const std::string& line) {
 
 }  // namespace
 
-TrajectoryWriter::TrajectoryWriter(const std::string& path, double fps, int nq)
+TrajectoryWriter::TrajectoryWriter(const std::string& path, double fps, int nq,
+                                   const std::string& scenario_yaml)
     : path_(path), fps_(fps), nq_(nq) {
   if (!(fps > 0.0) || !std::isfinite(fps)) {
     throw std::invalid_argument("trajectory " + path + ": fps must be positive");
   }
   if (nq < 0) throw std::invalid_argument("trajectory " + path + ": nq must not be negative");
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error(path + ": cannot open for writing");
+  file_.open(path);
+  file_.check();
+  if (!scenario_yaml.empty()) {
+    file_.write(std::string(kFingerprintLine) + scenario_fingerprint(scenario_yaml) + "\n");
+  }
 
   // header: t, qpos_i..., the SNAME columns
   std::string header = "t";
   for (int i = 0; i < nq; ++i) header += ",qpos_" + std::to_string(i);
   for (const char* c : kTailColumns) header += std::string(",") + c;
   header += '\n';
-  std::fputs(header.c_str(), file_);
+  file_.write(header);
 }
 
-TrajectoryWriter::~TrajectoryWriter() {
-  if (file_) std::fclose(file_);
-}
+TrajectoryWriter::~TrajectoryWriter() = default;
 
 bool TrajectoryWriter::due(double t) const {
   return t >= static_cast<double>(next_frame_) / fps_ - kTimeSlack;
@@ -74,7 +81,7 @@ void TrajectoryWriter::write(double t, const double* qpos, double depth, double 
   for (int i = 0; i < nq_; ++i) append_number(&line_, qpos[i]);
   for (double v : {depth, pitch, bow, stern, depth_ref, pitch_ref}) append_number(&line_, v);
   line_ += '\n';
-  std::fwrite(line_.data(), 1, line_.size(), file_);
+  file_.write(line_);
   ++rows_;
 
   // next frame time: the first k / fps after t
@@ -83,9 +90,12 @@ void TrajectoryWriter::write(double t, const double* qpos, double depth, double 
 }
 
 void TrajectoryWriter::flush() {
-  if (std::fflush(file_) != 0 || std::ferror(file_)) {
-    throw std::runtime_error(path_ + ": write error");
-  }
+  file_.flush();
+  file_.check();
+}
+
+void TrajectoryWriter::close() {
+  file_.close();
 }
 
 Trajectory read_trajectory(const std::string& path) {
@@ -94,7 +104,16 @@ Trajectory read_trajectory(const std::string& path) {
 
   // header: t, qpos_0.., and the six SNAME columns in order
   std::string line;
+  Trajectory tr;
+  int header_line = 1;
   if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file, expected a header");
+  if (line.compare(0, std::strlen(kFingerprintLine), kFingerprintLine) == 0) {
+    tr.scenario_fingerprint = line.substr(std::strlen(kFingerprintLine));
+    ++header_line;
+    if (!std::getline(in, line)) {
+      throw std::runtime_error(path + ":2: no header after the fingerprint line");
+    }
+  }
   if (!line.empty() && line.back() == '\r') line.pop_back();
   const std::vector<std::string> header = split_fields(line);
   const int ncol = static_cast<int>(header.size());
@@ -105,15 +124,14 @@ Trajectory read_trajectory(const std::string& path) {
   for (int i = 0; header_ok && i < kTailCount; ++i)
     header_ok = header[1 + nq + i] == kTailColumns[i];
   if (!header_ok) {
-    throw std::runtime_error(path +
-                             ":1: expected the header t,qpos_0,...,qpos_<nq-1>,depth,pitch,bow,"
+    throw std::runtime_error(path + ":" + std::to_string(header_line) +
+                             ": expected the header t,qpos_0,...,qpos_<nq-1>,depth,pitch,bow,"
                              "stern,depth_ref,pitch_ref");
   }
 
   // rows
-  Trajectory tr;
   std::vector<double> row(ncol);
-  for (int lineno = 2; std::getline(in, line); ++lineno) {
+  for (int lineno = header_line + 1; std::getline(in, line); ++lineno) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const std::vector<std::string> fields = split_fields(line);
@@ -143,6 +161,31 @@ Trajectory read_trajectory(const std::string& path) {
   }
   if (tr.t.empty()) throw std::runtime_error(path + ": no rows after the header");
   return tr;
+}
+
+std::string scenario_fingerprint(const std::string& scenario_yaml) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%016llx",
+                static_cast<unsigned long long>(fnv1a64(scenario_yaml)));
+  return buf;
+}
+
+void check_trajectory_scenario(const std::string& trajectory_path,
+                               const std::string& scenario_path) {
+  std::ifstream tin(trajectory_path, std::ios::binary);
+  std::string first;
+  std::getline(tin, first);
+  if (first.compare(0, std::strlen(kFingerprintLine), kFingerprintLine) != 0) return;
+  const std::string recorded = first.substr(std::strlen(kFingerprintLine));
+  std::ifstream sin(scenario_path, std::ios::binary);
+  std::stringstream ss;
+  ss << sin.rdbuf();
+  const std::string actual = scenario_fingerprint(ss.str());
+  if (recorded != actual) {
+    throw std::invalid_argument(trajectory_path + " was recorded for another scenario than " +
+                                scenario_path + " (fingerprint " + recorded + ", the file's " +
+                                actual + "): run the scenario again to record its trajectory");
+  }
 }
 
 }  // namespace auvdive

@@ -1,6 +1,9 @@
 // trajectory.csv: the MuJoCo state of a run at the render frame rate, so a
 // video can be made again without re-simulating.
 //
+// A run's trajectory.csv starts with the line "# scenario.yaml fnv1a64 H"
+// (H: 16 hex digits of fnv1a64 over the run's scenario.yaml), so that a
+// render can tell that the trajectory belongs to the scenario beside it.
 // Columns, one header line then one row per recorded frame:
 //
 //   t, qpos_0 .. qpos_<nq-1>, depth, pitch, bow, stern, depth_ref, pitch_ref
@@ -12,9 +15,10 @@
 // bow and stern, and the references at t.
 #pragma once
 
-#include <cstdio>
 #include <string>
 #include <vector>
+
+#include "src/report/output_file.h"
 
 namespace auvdive {
 
@@ -24,10 +28,12 @@ namespace auvdive {
 // the end.
 class TrajectoryWriter {
  public:
-  // Opens (truncates) `path` and writes the header. Throws
-  // std::invalid_argument for fps <= 0 or nq < 0 and std::runtime_error
-  // naming the file when it cannot be opened.
-  TrajectoryWriter(const std::string& path, double fps, int nq);
+  // Opens (truncates) `path` and writes the header, after the fingerprint
+  // line of scenario_yaml unless it is empty. Throws std::invalid_argument
+  // for fps <= 0 or nq < 0 and OutputError (a std::runtime_error) naming
+  // the file when it cannot be opened.
+  TrajectoryWriter(const std::string& path, double fps, int nq,
+                   const std::string& scenario_yaml = "");
   ~TrajectoryWriter();
   TrajectoryWriter(const TrajectoryWriter&) = delete;
   TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
@@ -38,15 +44,18 @@ class TrajectoryWriter {
   // past t, so a late call never produces a burst of rows.
   void write(double t, const double* qpos, double depth, double pitch, double bow, double stern,
              double depth_ref, double pitch_ref);
-  // Flushes the file; throws std::runtime_error naming it on a write error.
+  // Flushes the file; throws OutputError naming it on a write error (a
+  // write error is kept, and later rows are skipped).
   void flush();
+  // Flushes and closes the file; throws OutputError on any error.
+  void close();
 
   int rows() const { return rows_; }
   double fps() const { return fps_; }
 
  private:
   std::string path_;
-  std::FILE* file_ = nullptr;
+  OutputFile file_;
   double fps_;
   int nq_;
   long next_frame_ = 0;  // index k of the next frame time k / fps
@@ -56,6 +65,7 @@ class TrajectoryWriter {
 
 // A trajectory.csv read back: one entry per row in every vector.
 struct Trajectory {
+  std::string scenario_fingerprint;  // from the first line; "" if it has none
   std::vector<double> t;
   std::vector<std::vector<double>> qpos;
   std::vector<double> depth, pitch, bow, stern, depth_ref, pitch_ref;
@@ -69,5 +79,14 @@ struct Trajectory {
 // row has the wrong number of fields or a field that is not a number, or
 // the times do not increase.
 Trajectory read_trajectory(const std::string& path);
+
+// The fingerprint of a scenario.yaml text as trajectory.csv records it.
+std::string scenario_fingerprint(const std::string& scenario_yaml);
+
+// Throws std::invalid_argument naming both files when the trajectory.csv of
+// a run directory records another scenario than its scenario.yaml (a
+// trajectory without a fingerprint line is accepted).
+void check_trajectory_scenario(const std::string& trajectory_path,
+                               const std::string& scenario_path);
 
 }  // namespace auvdive

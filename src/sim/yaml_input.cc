@@ -1,15 +1,23 @@
 #include "src/sim/yaml_input.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace auvdive {
 
 std::string read_input_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
+  // a directory opens as a stream that reads nothing: it would pass for an
+  // empty file (all defaults)
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ScenarioError(path + ": is a directory, not the " + what);
+  }
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path + ": cannot open the " + what);
   std::stringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw ScenarioError(path + ": cannot read the " + what);
   return ss.str();
 }
 

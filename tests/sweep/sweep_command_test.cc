@@ -150,9 +150,10 @@ TEST_F(SweepCommand, TheShardsTogetherAreTheWholeSweep) {
       0);
   const auto c = temp_dir("sweep-conflict");
   fs::copy(b, c, fs::copy_options::recursive);
-  auto lines = lines_of(c / "runs.jsonl");
-  auto j = nlohmann::ordered_json::parse(lines[0]);
-  j["index"] = 0;  // claims the index of a run of shard 1 with other content
+  // run 0 of shard 1 with another value of a metric no criterion judges (a
+  // record that claims another run's index fails the record check instead)
+  auto j = nlohmann::ordered_json::parse(lines_by_index(a / "runs.jsonl").at(0));
+  j["metrics"]["depth_iae"] = j["metrics"]["depth_iae"].get<double>() + 1.0;
   std::ofstream(c / "runs.jsonl", std::ios::app) << j.dump() << "\n";
   const auto conflict =
       run_auvdive("merge " + quoted(a) + " " + quoted(c) + " --out " + quoted(m / "conflict"));
