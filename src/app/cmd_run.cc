@@ -6,6 +6,7 @@
 
 #include "src/app/commands.h"
 #include "src/render/render_run.h"
+#include "src/sim/interrupt.h"
 #include "src/sim/run.h"
 #include "src/sim/run_directory.h"
 #include "src/sim/scenario.h"
@@ -25,6 +26,7 @@ struct RunArgs {
 };
 
 int run_command(const RunArgs& a) {
+  install_interrupt_handlers();  // SIGINT/SIGTERM stop the run with status "interrupted"
   std::vector<Override> overrides;
   for (const auto& s : a.sets) overrides.push_back(parse_override(s));
   // the render options are scenario keys, so the trajectory is recorded at
@@ -62,6 +64,14 @@ int run_command(const RunArgs& a) {
         m.max_abs_pitch * 180 / M_PI, m.max_abs_bow * 180 / M_PI, m.max_abs_stern * 180 / M_PI,
         m.constraint_violations);
     std::printf("  wrote %s\n", opt.out_dir.c_str());
+  }
+  if (r.status == kInterruptedStatus) {
+    std::fprintf(stderr,
+                 "auvdive run: %s: interrupted by signal %d at t = %.1f s (summary.json says "
+                 "\"interrupted\"; the rows so far are in %s)\n",
+                 a.scenario.c_str(), interrupt_signal(),
+                 r.loop.rows.empty() ? 0.0 : r.loop.rows.back().t, opt.out_dir.c_str());
+    return interrupt_exit_status();
   }
   int render_status = 0;
   if (a.render) {

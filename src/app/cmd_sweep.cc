@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "src/app/commands.h"
+#include "src/sim/interrupt.h"
 #include "src/sim/run_directory.h"
 #include "src/sim/sweep.h"
 
@@ -68,6 +69,11 @@ int run_one(const Sweep& sw, const SweepArgs& a) {
   } catch (const std::exception& e) {
     rec = sweep_error_record(sw, run, e.what());
   }
+  if (rec.value("status", "") == kInterruptedStatus) {
+    std::fprintf(stderr, "auvdive sweep: run %ld interrupted by signal %d\n", run.index,
+                 interrupt_signal());
+    return interrupt_exit_status();
+  }
   std::printf("%s\n", rec.dump().c_str());
   if (!a.quiet) {
     std::fprintf(stderr, "run %ld of %s: %s, %s\n  repeat it with: %s\n", run.index,
@@ -79,6 +85,7 @@ int run_one(const Sweep& sw, const SweepArgs& a) {
 }
 
 int sweep_command(const SweepArgs& a) {
+  install_interrupt_handlers();  // SIGINT/SIGTERM: no new runs, running ones abandoned
   const Sweep sw = load_sweep(a.sweep, a.sets);
   if (a.only >= 0) return run_one(sw, a);
 
@@ -102,6 +109,13 @@ int sweep_command(const SweepArgs& a) {
         s["completed"].get<long>(), s["total_runs"].get<long>(), percent(s["pass_rate"]).c_str());
     print_rates(s);
     std::printf("  wrote %s\n", opt.out_dir.c_str());
+  }
+  if (r.interrupted) {
+    std::fprintf(stderr,
+                 "auvdive sweep: interrupted by signal %d: %ld runs done in this shard, the "
+                 "running ones abandoned; %s is consistent: run the same command to resume\n",
+                 interrupt_signal(), r.resumed + r.executed, opt.out_dir.c_str());
+    return interrupt_exit_status();
   }
   if (r.errors > 0) {
     std::fprintf(

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "src/plant/paper_plant.h"
+#include "src/sim/interrupt.h"
 
 namespace auvdive {
 
@@ -101,6 +102,10 @@ LoopResult run_closed_loop(const Scenario& s, LoopParts& parts, const LoopHooks&
       break;
     }
     if (k == steps) break;
+    if (interrupt_requested()) {  // SIGINT/SIGTERM (src/sim/interrupt.h): stop with this row
+      stop(kInterruptedStatus);
+      break;
+    }
 
     // the input the elevators will follow over [k, k+1) (servo model), fed
     // to the observers and remembered for the controller's rate limits

@@ -263,6 +263,8 @@ struct SweepOutcome {
   nlohmann::ordered_json summary;
   double wall_time_s = 0;
   std::string figure_error;
+  bool interrupted = false;  // SIGINT/SIGTERM stopped it (interrupt.h): runs.jsonl holds the
+                             // runs that finished; the abandoned ones run on resume
 };
 
 // Runs the sweep's missing runs of the shard on opt.jobs threads into

@@ -11,6 +11,7 @@
 
 #include "src/report/output_file.h"
 #include "src/sim/components.h"
+#include "src/sim/interrupt.h"
 #include "src/sim/ocean_setup.h"
 #include "src/sim/progress.h"
 #include "src/sim/sweep.h"
@@ -176,7 +177,8 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
   long finished = 0, passed = 0;
   ProgressBar bar("sweep " + sw.name, static_cast<double>(runs.size()), opt.quiet);
   auto worker = [&] {
-    for (size_t k; !io_failed && (k = next.fetch_add(1)) < runs.size();) {
+    // after SIGINT/SIGTERM no new run starts
+    for (size_t k; !io_failed && !interrupt_requested() && (k = next.fetch_add(1)) < runs.size();) {
       const SweepRun& run = runs[k];
       ordered_json rec;
       try {
@@ -188,6 +190,8 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
       } catch (const std::exception& e) {
         rec = sweep_error_record(sw, run, e.what());
       }
+      // a run stopped by the signal is abandoned, not recorded: it runs on resume
+      if (interrupt_requested() && rec.value("status", "") == kInterruptedStatus) return;
       const std::string line = rec.dump() + "\n";
       std::lock_guard<std::mutex> guard(lock);
       log.write(line);
@@ -214,6 +218,7 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
              pass_text(finished, passed));
   log.close();  // throws OutputError naming runs.jsonl if a record could not be written
   outcome.executed = finished;
+  outcome.interrupted = interrupt_requested();
   // the errors of every run in the directory, not only of this invocation
   for (const auto& [index, rec] : outcome.records) outcome.errors += is_error_record(rec) ? 1 : 0;
 
