@@ -216,7 +216,10 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
   for (std::thread& t : pool) t.join();
   bar.finish(std::to_string(finished) + "/" + std::to_string(runs.size()) + " runs, " +
              pass_text(finished, passed));
-  log.close();  // throws OutputError naming runs.jsonl if a record could not be written
+  // a record that could not be written is reported after the tables of the
+  // records that were (which are the lines of runs.jsonl) are written
+  OutputFailures failures;
+  failures.attempt([&] { log.close(); });
   outcome.executed = finished;
   outcome.interrupted = interrupt_requested();
   // the errors of every run in the directory, not only of this invocation
@@ -231,8 +234,10 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
   if (opt.shard_count > 1) {
     inv.shard = std::to_string(opt.shard_index) + "/" + std::to_string(opt.shard_count);
   }
-  write_sweep_results(sw, outcome.records, opt.out_dir, inv, &outcome.figure_error);
+  failures.attempt(
+      [&] { write_sweep_results(sw, outcome.records, opt.out_dir, inv, &outcome.figure_error); });
   outcome.summary = sweep_summary(sw, outcome.records, inv);
+  failures.throw_if_any();
   return outcome;
 }
 
