@@ -6,6 +6,8 @@
 #include <thread>
 
 #include "src/app/commands.h"
+#include "src/sim/interrupt.h"
+#include "src/sim/run_directory.h"
 #include "src/sim/sweep.h"
 
 namespace auvdive::app {
@@ -68,6 +70,11 @@ int run_one(const Sweep& sw, const SweepArgs& a) {
   } catch (const std::exception& e) {
     rec = sweep_error_record(sw, run, e.what());
   }
+  if (rec.value("status", "") == kInterruptedStatus) {
+    std::fprintf(stderr, "auvdive sweep: run %ld interrupted by signal %d\n", run.index,
+                 interrupt_signal());
+    return interrupt_exit_status();
+  }
   std::printf("%s\n", rec.dump().c_str());
   if (!a.quiet) {
     std::fprintf(stderr, "run %ld of %s: %s, %s\n  repeat it with: %s\n", run.index,
@@ -79,6 +86,7 @@ int run_one(const Sweep& sw, const SweepArgs& a) {
 }
 
 int sweep_command(const SweepArgs& a) {
+  install_interrupt_handlers();  // SIGINT/SIGTERM: no new runs, running ones abandoned
   const Sweep sw = load_sweep(a.sweep, a.sets);
   if (a.only >= 0) return run_one(sw, a);
 
@@ -86,7 +94,7 @@ int sweep_command(const SweepArgs& a) {
   opt.jobs =
       a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!a.shard.empty()) parse_shard(a.shard, &opt.shard_index, &opt.shard_count);
-  opt.out_dir = a.out.empty() ? "renders/" + sw.name : a.out;
+  opt.out_dir = a.out.empty() ? default_output_directory(a.sweep, sw.name) : a.out;
   opt.quiet = a.quiet;
   const SweepOutcome r = run_sweep(sw, opt);
 
@@ -103,14 +111,22 @@ int sweep_command(const SweepArgs& a) {
     print_rates(s);
     std::printf("  wrote %s\n", opt.out_dir.c_str());
   }
+  if (r.interrupted) {
+    std::fprintf(stderr,
+                 "auvdive sweep: interrupted by signal %d: %ld runs done in this shard, the "
+                 "running ones abandoned; %s is consistent: run the same command to resume\n",
+                 interrupt_signal(), r.resumed + r.executed, opt.out_dir.c_str());
+    return interrupt_exit_status();
+  }
   if (r.errors > 0) {
     std::fprintf(
         stderr,
-        "auvdive sweep: %ld runs could not be run (status \"error: ...\" in %s/runs.jsonl)\n",
+        "auvdive sweep: %ld runs could not be run (status \"error: ...\" in %s/runs.jsonl; "
+        "they are run again when the sweep is resumed)\n",
         r.errors, opt.out_dir.c_str());
     return 1;
   }
-  return 0;
+  return r.figure_error.empty() ? 0 : 1;
 }
 
 void register_sweep(CLI::App& app, int* exit_code) {
@@ -197,7 +213,7 @@ int merge_command(const MergeArgs& a) {
                  "...\" in %s/runs.jsonl)\n",
                  r.error_runs.size(), total, index_ranges(r.error_runs).c_str(), a.out.c_str());
   }
-  return r.missing.empty() && r.error_runs.empty() ? 0 : 1;
+  return r.missing.empty() && r.error_runs.empty() && r.figure_error.empty() ? 0 : 1;
 }
 
 void register_merge(CLI::App& app, int* exit_code) {

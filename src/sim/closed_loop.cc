@@ -12,6 +12,7 @@
 #include "controllers/observer/observer_factory.h"
 #include "src/physics/mujoco_plant.h"
 #include "src/plant/paper_plant.h"
+#include "src/sim/interrupt.h"
 
 namespace auvdive {
 namespace {
@@ -157,6 +158,10 @@ bool ClosedLoop::decide_and_apply(const ControlOutput& out) {
   }
   if (k_ == model_.steps) {
     running_ = false;
+    return false;
+  }
+  if (interrupt_requested()) {  // SIGINT/SIGTERM (src/sim/interrupt.h): stop with this row
+    stop(kInterruptedStatus);
     return false;
   }
   // the plant's servos follow the command; the observers are told what

@@ -3,12 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "controllers/dive_model/units.h"
+#include "src/report/output_file.h"
 #include "src/report/plot.h"
 #include "src/sim/ocean_setup.h"
 #include "src/sim/progress.h"
+#include "src/sim/run_directory.h"
 #include "src/sim/trajectory.h"
 
 namespace auvdive {
@@ -216,21 +217,23 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
 
 RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   RunOutcome out;
+  OutputFailures failures;  // every file is attempted; the failures are thrown at the end
+  std::string scenario_yaml;
   const RunModel model = build_run_model(s);
 
-  std::ofstream log;
+  OutputFile log;
   if (!opt.out_dir.empty()) {
-    fs::create_directories(opt.out_dir);
+    prepare_run_directory(opt.out_dir);
     // the resolved scenario names the model by its full path, so that the
     // run directory can be re-rendered from anywhere
     Scenario resolved = s;
     if (s.plant.type == PlantType::kMujoco) {
       resolved.plant.model = fs::absolute(s.model_path()).string();
     }
-    std::ofstream(opt.out_dir + "/scenario.yaml") << scenario_to_yaml(resolved);
+    scenario_yaml = scenario_to_yaml(resolved);
+    failures.attempt([&] { write_output_file(opt.out_dir + "/scenario.yaml", scenario_yaml); });
     log.open(opt.out_dir + "/log.csv");
-    if (!log) throw std::runtime_error("cannot write " + opt.out_dir + "/log.csv");
-    log << log_csv_header();
+    log.write(log_csv_header());
   }
 
   // plants with something to draw also record the trajectory (their
@@ -242,8 +245,11 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   hooks.on_start = [&](ClosedLoop& loop) {
     const int nq = static_cast<int>(loop.plant().configuration().size());
     if (opt.out_dir.empty() || nq == 0) return;
-    trajectory =
-        std::make_unique<TrajectoryWriter>(opt.out_dir + "/trajectory.csv", s.render.fps, nq);
+    failures.attempt([&] {
+      trajectory = std::make_unique<TrajectoryWriter>(opt.out_dir + "/trajectory.csv",
+                                                      s.render.fps, nq, scenario_yaml);
+    });
+    if (!trajectory) return;
     loop.plant().set_substep_hook([&trajectory, &model](const Plant& plant) {
       const double t = plant.time();
       if (!trajectory->due(t)) return;
@@ -254,7 +260,7 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
                         fins[kStern], ref[0], ref[1]);
     });
   };
-  if (log.is_open()) hooks.on_row = [&](const LogRow& r) { log << log_csv_row(r); };
+  if (log.is_open()) hooks.on_row = [&](const LogRow& r) { log.write(log_csv_row(r)); };
   hooks.on_progress = [&](double t) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "t = %.1f / %.1f s", t, s.duration);
@@ -262,8 +268,8 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   };
   out.loop = run_closed_loop(model, hooks);
   bar.finish(out.loop.ok ? "done" : "stopped");
-  if (log.is_open()) log.close();
-  if (trajectory) trajectory->flush();
+  if (log.is_open()) failures.attempt([&] { log.close(); });
+  if (trajectory) failures.attempt([&] { trajectory->close(); });
 
   out.ok = out.loop.ok;
   out.status = out.loop.status;
@@ -272,20 +278,23 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   out.summary = make_summary(s, out.loop, out.metrics);
 
   if (!opt.out_dir.empty()) {
-    std::ofstream timing(opt.out_dir + "/timing.csv");
-    timing << "t,solve_time_us\n";
+    std::string timing = "t,solve_time_us\n";
     for (const LogRow& r : out.loop.rows) {
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.10g,%.3f\n", r.t, r.solve_time_us);
-      timing << buf;
+      timing += buf;
     }
+    failures.attempt([&] { write_output_file(opt.out_dir + "/timing.csv", timing); });
     if (opt.figures) {
       std::string err;
       if (!write_run_figures(s, out.loop.rows, opt.out_dir, &err)) {
         out.summary["figures_error"] = err;
+        failures.add(err);
       }
     }
-    std::ofstream(opt.out_dir + "/summary.json") << out.summary.dump(2) << "\n";
+    failures.attempt(
+        [&] { write_output_file(opt.out_dir + "/summary.json", out.summary.dump(2) + "\n"); });
+    failures.throw_if_any();
   }
   return out;
 }
