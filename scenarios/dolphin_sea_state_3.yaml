@@ -58,4 +58,4 @@ render:
   fps: 30
   width: 1280
   height: 720
-  camera: side
+  camera: profile

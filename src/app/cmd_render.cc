@@ -1,7 +1,9 @@
-// auvdive render RUN_DIR [--fps F] [--size WxH] [--camera C] [--video | --no-video] [--quiet]
+// auvdive render RUN_DIR [--fps F] [--size WxH] [--camera C] [--video | --no-video] [--frames]
+//                       [--quiet]
 //
 // Re-renders a MuJoCo run from its trajectory.csv without re-simulating:
-// frames/frame_NNNNN.png and video.mp4 in the run directory.
+// video.mp4, contact_sheet.png and (with --frames) frames/frame_NNNNN.png
+// in the run directory.
 #include <cstdio>
 #include <regex>
 
@@ -30,7 +32,9 @@ struct RenderArgs {
   std::string model;
   std::string ffmpeg = "ffmpeg";
   bool video = true;
+  bool frames = false;
   bool quiet = false;
+  std::string preset;
 };
 
 int render_command(const RenderArgs& a) {
@@ -45,6 +49,8 @@ int render_command(const RenderArgs& a) {
   opt.model = a.model;
   opt.ffmpeg = a.ffmpeg;
   opt.make_video = a.video;
+  if (a.frames) opt.png_frames = 1;
+  if (!a.preset.empty()) opt.video_preset = a.preset;
   opt.quiet = a.quiet;
   return render::render_run_directory(a.run_dir, opt);
 }
@@ -52,7 +58,8 @@ int render_command(const RenderArgs& a) {
 void register_render(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "render", "Render a MuJoCo run directory's trajectory.csv to frames/ and video.mp4");
+      "render",
+      "Render a MuJoCo run directory's trajectory.csv to video.mp4 and contact_sheet.png");
   cmd->add_option("run_dir", args->run_dir, "Run directory (scenario.yaml, trajectory.csv)")
       ->required();
   cmd->add_option("--fps", args->fps,
@@ -61,11 +68,15 @@ void register_render(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0.1, 240.0));
   cmd->add_option("--size", args->size, "Frame size WIDTHxHEIGHT (default: render.width x height)");
   cmd->add_option("--camera", args->camera,
-                  "Camera: side, chase, below or above (default: render.camera)")
-      ->check(CLI::IsMember({"side", "chase", "below", "above"}));
+                  "Camera: profile, side, chase, below or above (default: render.camera)")
+      ->check(CLI::IsMember({"profile", "side", "chase", "below", "above"}));
   cmd->add_option("--model", args->model, "MJCF to draw (default: the scenario's plant.model)");
   cmd->add_option("--ffmpeg", args->ffmpeg, "The ffmpeg program (a name in PATH or a path)");
   cmd->add_flag("--video,!--no-video", args->video, "Encode video.mp4 (default on)");
+  cmd->add_flag("--frames", args->frames,
+                "Also write every frame to frames/frame_NNNNN.png (default: render.frames)");
+  cmd->add_option("--preset", args->preset, "x264 preset (default superfast)")
+      ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium"}));
   cmd->add_flag("--quiet,-q", args->quiet, "No progress bar and no summary on stdout");
   cmd->callback([args, exit_code] { *exit_code = render_command(*args); });
 }

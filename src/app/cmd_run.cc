@@ -1,5 +1,5 @@
 // auvdive run SCENARIO.yaml [--out DIR] [--set key=value]... [--render [--fps F]
-//             [--size WxH] [--camera C]] [--quiet]
+//             [--size WxH] [--camera C] [--frames]] [--quiet]
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +21,7 @@ struct RunArgs {
   double fps = 0;
   std::string size;
   std::string camera;
+  bool frames = false;
 };
 
 int run_command(const RunArgs& a) {
@@ -38,6 +39,7 @@ int run_command(const RunArgs& a) {
     overrides.push_back({"render.height", std::to_string(h)});
   }
   if (!a.camera.empty()) overrides.push_back({"render.camera", a.camera});
+  if (a.frames) overrides.push_back({"render.frames", "true"});
   const Scenario s = load_scenario(a.scenario, overrides);
   if (a.render && s.plant.type != "mujoco") {
     throw ScenarioError(a.scenario + ": --render draws MuJoCo runs; plant.type is '" +
@@ -85,11 +87,14 @@ void register_run(CLI::App& app, int* exit_code) {
   cmd->add_option("--out", args->out, "Run directory (default renders/<scenario name>)");
   add_set_option(cmd, &args->sets);
   cmd->add_flag("--render", args->render,
-                "Also render frames/ and video.mp4 (MuJoCo runs; see `auvdive render`)");
+                "Also render video.mp4 and contact_sheet.png (MuJoCo runs; see `auvdive render`)");
   cmd->add_option("--fps", args->fps, "Frame rate of the trajectory and video (render.fps)")
       ->check(CLI::Range(1.0, 240.0));
   cmd->add_option("--size", args->size, "Frame size WIDTHxHEIGHT (render.width, render.height)");
-  cmd->add_option("--camera", args->camera, "side | chase | below | above (render.camera)");
+  cmd->add_option("--camera", args->camera,
+                  "profile | side | chase | below | above (render.camera)");
+  cmd->add_flag("--frames", args->frames,
+                "With --render, also write frames/frame_NNNNN.png (render.frames)");
   cmd->add_flag("--quiet,-q", args->quiet, "No progress bar and no summary on stdout");
   cmd->callback([args, exit_code] { *exit_code = run_command(*args); });
 }

@@ -2,16 +2,29 @@
 // surface at that time, the reference-depth marker, an underwater look
 // (fog and colour) and the HUD, with MuJoCo's renderer on an OSMesa
 // context, and reads the pixels back.
+//
+// The profile view (the default) is a cross-section: the camera looks
+// from starboard, level, at a fixed height that frames the surface and
+// the vehicle's whole depth range over the run (FrameStyle::profile_top,
+// profile_bottom); behind the vehicle the water is a wall whose top edge
+// is the wave profile, with a white line on the profile along the
+// vehicle's track, depth lines every metre and the reference depth in
+// orange in the vehicle's plane, so the depth reads against the waves
+// above it; above the line is a light sky. Two insets bottom left show the
+// bow and stern elevators close up from the side.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "src/ocean/wave_field.h"
 #include "src/render/hud.h"
 #include "src/render/offscreen_context.h"
+#include "src/render/png_writer.h"
 #include "src/render/render_model.h"
 #include "src/render/sea_surface.h"
 
@@ -19,21 +32,34 @@ namespace auvdive::render {
 
 // Where the camera that follows the vehicle looks from.
 enum class CameraView {
-  kSide,   // from starboard at the vehicle's depth, the course to the right
-  kChase,  // from behind and a little above
-  kBelow,  // from below, looking up at the hull and the surface
-  kAbove,  // from above the surface, through it
+  kProfile,  // cross-section from starboard: the surface and the vehicle's depth range
+  kSide,     // from starboard at the vehicle's depth, the course to the right
+  kChase,    // from behind and a little above
+  kBelow,    // from below, looking up at the hull and the surface
+  kAbove,    // from above the surface, through it
 };
 
-// Parses "side", "chase", "below", "above"; false on anything else.
+// Parses "profile", "side", "chase", "below", "above"; false on anything else.
 bool parse_camera_view(const std::string& name, CameraView* out);
 const char* camera_view_name(CameraView v);
 
 struct FrameStyle {
   int width = 1280;
   int height = 720;
-  CameraView camera = CameraView::kSide;
+  CameraView camera = CameraView::kProfile;
+  // profile view: the world heights (z up, mean surface 0) the frame
+  // spans vertically [m] (profile_framing)
+  double profile_top = 2.0;
+  double profile_bottom = -5.5;
+  bool fin_insets = true;  // profile view: close-ups of the elevators
 };
+
+// The profile view's vertical extent for a run whose hull centre goes as
+// deep as hull_z_min [m, z up] with references as deep as depth_ref_max
+// [m, down +] in a sea of |eta| <= max_elevation: room for the crests and
+// the HUD above, for the hull and fins below.
+void profile_framing(double hull_z_min, double depth_ref_max, double max_elevation,
+                     FrameStyle* style);
 
 class FrameRenderer {
  public:
@@ -52,6 +78,28 @@ class FrameRenderer {
 
   // Reads the last frame as top-down RGB (width * height * 3 bytes).
   void read_rgb(unsigned char* out);
+  // The same with OpenGL's row order, bottom row first (no copy; for
+  // ffmpeg, which flips it).
+  void read_rgb_bottom_up(unsigned char* out);
+
+  // Draws `image` (bottom-up RGB, at most the frame's size) at the frame's
+  // bottom left with each text at the top left of its rectangle (pixels
+  // from the bottom left) in the HUD's font, and returns that region read
+  // back (bottom-up). For contact sheets; the next frame is drawn anew.
+  RgbImage overlay_text(const RgbImage& image,
+                        const std::vector<std::pair<mjrRect, std::string>>& texts);
+
+  // The world position of the hull body at qpos (sets the model's state).
+  void hull_position(const double* qpos, double out[3]);
+
+  // The pixel (column from the left, row from the top, fractional) where
+  // world point p appears in the last frame's main view; false when it is
+  // behind the camera.
+  bool project(const double p[3], double* column, double* row) const;
+
+  // The y of the plane (world) where the profile view draws the surface
+  // line and the depth lines in the last frame.
+  double profile_plane_y() const { return profile_plane_y_; }
 
   int width() const { return style_.width; }
   int height() const { return style_.height; }
@@ -62,10 +110,15 @@ class FrameRenderer {
   // The camera of the last frame (MuJoCo's free camera).
   const mjvCamera& camera() const { return cam_; }
   const char* gl_renderer() const { return gl_->renderer_name(); }
+  // Wall time spent so far refilling the sea and updating the scene [s].
+  double sea_seconds() const { return sea_seconds_; }
 
  private:
   void place_camera();
   void add_reference_marker(double depth_ref);
+  void add_profile_lines(double t, double depth_ref);
+  void draw_fin_insets();
+  mjvGeom* new_geom();
 
   FrameStyle style_;
   std::unique_ptr<OffscreenContext> gl_;
@@ -78,6 +131,9 @@ class FrameRenderer {
   bool under_water_ = true;
   int uploaded_side_ = -1;  // orientation of the heightfield last uploaded (calm sea)
   std::vector<unsigned char> bottom_up_;
+  double profile_plane_y_ = 0.0;
+  double sea_seconds_ = 0.0;
+  mjvGLCamera main_camera_{};  // the main view's camera of the last frame
 };
 
 }  // namespace auvdive::render

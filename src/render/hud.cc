@@ -66,6 +66,9 @@ Hud::Hud(HudLabels labels, HudSeries series)
                         &series_.depth_ref, &series_.pitch_ref}) {
     if (v->size() != n) throw std::invalid_argument("HUD: the series differ in length");
   }
+  if (!series_.wave.empty() && series_.wave.size() != n) {
+    throw std::invalid_argument("HUD: the wave series differs in length");
+  }
 
   // two panels with axes fixed over the run
   style_panel(depth_fig_.get(), "depth [m] against t [s]", "depth", "reference");
@@ -108,29 +111,49 @@ void Hud::draw(int k, mjrRect viewport, const mjrContext* con) {
 
   // top left: the state
   char names[256], values[512];
-  std::snprintf(names, sizeof(names), "time\ndepth\npitch\nbow\nstern");
+  const bool wave = !s.wave.empty();
+  std::snprintf(names, sizeof(names), "time\ndepth\npitch\nbow\nstern%s", wave ? "\nwave" : "");
+  char wave_text[64] = "";
+  if (wave) std::snprintf(wave_text, sizeof(wave_text), "\n%+.2f m above the hull", s.wave[k]);
   std::snprintf(values, sizeof(values),
-                "%.2f s\n%.2f m  (ref %.2f)\n%+.1f deg  (ref %+.1f)\n%+.1f deg\n%+.1f deg", s.t[k],
-                s.depth[k], s.depth_ref[k], s.pitch[k] * kRadToDeg, s.pitch_ref[k] * kRadToDeg,
-                s.bow[k] * kRadToDeg, s.stern[k] * kRadToDeg);
+                "%.2f s\n%.2f m  (ref %.2f)\n%+.1f deg  (ref %+.1f)\n%+.1f deg\n%+.1f deg%s",
+                s.t[k], s.depth[k], s.depth_ref[k], s.pitch[k] * kRadToDeg,
+                s.pitch_ref[k] * kRadToDeg, s.bow[k] * kRadToDeg, s.stern[k] * kRadToDeg,
+                wave_text);
   mjr_overlay(mjFONT_SHADOW, mjGRID_TOPLEFT, viewport, names, values, con);
 
   // top right: who controls, in what sea
-  char run_names[64], run_values[512];
-  std::snprintf(run_names, sizeof(run_names), "controller\nobserver\nsea");
-  std::snprintf(run_values, sizeof(run_values), "%s\n%s\n%s", labels_.controller.c_str(),
-                labels_.observer.c_str(), labels_.sea.c_str());
+  char run_names[64], run_values[768];
+  const bool note = !labels_.note.empty();
+  std::snprintf(run_names, sizeof(run_names), "controller\nobserver\nsea%s", note ? "\n " : "");
+  std::snprintf(run_values, sizeof(run_values), "%s\n%s\n%s%s%s", labels_.controller.c_str(),
+                labels_.observer.c_str(), labels_.sea.c_str(), note ? "\n" : "",
+                labels_.note.c_str());
   mjr_overlay(mjFONT_SHADOW, mjGRID_TOPRIGHT, viewport, run_names, run_values, con);
 
   // bottom right: the panels, stacked
   fill_panel(depth_fig_.get(), s.depth, s.depth_ref, 1.0, k);
   fill_panel(pitch_fig_.get(), s.pitch, s.pitch_ref, kRadToDeg, k);
-  const int w = std::max(120, viewport.width * 3 / 10);
-  const int h = std::max(60, viewport.height * 23 / 100);
+  const int w = std::max(120, viewport.width * 28 / 100);
+  const int h = std::max(60, viewport.height * 21 / 100);
   const mjrRect pitch_rect{viewport.left + viewport.width - w, viewport.bottom, w, h};
   const mjrRect depth_rect{pitch_rect.left, pitch_rect.bottom + h, w, h};
   mjr_figure(depth_rect, depth_fig_.get(), con);
   mjr_figure(pitch_rect, pitch_fig_.get(), con);
+}
+
+std::string Hud::caption(int k) const {
+  if (series_.frames() == 0) return "";
+  k = std::clamp(k, 0, series_.frames() - 1);
+  const HudSeries& s = series_;
+  char wave[48] = "";
+  if (!s.wave.empty()) std::snprintf(wave, sizeof(wave), "  wave %+.2f m", s.wave[k]);
+  char buf[256];
+  std::snprintf(buf, sizeof(buf),
+                "t %.1f s  depth %.2f m\npitch %+.1f deg%s\nbow %+.1f  stern %+.1f deg", s.t[k],
+                s.depth[k], s.pitch[k] * kRadToDeg, wave, s.bow[k] * kRadToDeg,
+                s.stern[k] * kRadToDeg);
+  return buf;
 }
 
 }  // namespace auvdive::render

@@ -16,17 +16,21 @@ struct HudLabels {
   std::string controller;  // e.g. "pc-nmol"
   std::string observer;    // e.g. "roso"
   std::string sea;         // e.g. "pierson-moskowitz Hs 0.88 m T0 7.5 s"
+  std::string note;        // a further line under the sea ("" none), e.g. a load scale
 };
 
-// The series of a rendered run, one entry per frame (SNAME, radians).
+// The series of a rendered run, one entry per frame (SNAME, radians);
+// wave: the drawn sea's elevation above the hull's centre [m, up +]
+// (empty: not shown).
 struct HudSeries {
-  std::vector<double> t, depth, pitch, bow, stern, depth_ref, pitch_ref;
+  std::vector<double> t, depth, pitch, bow, stern, depth_ref, pitch_ref, wave;
   int frames() const { return static_cast<int>(t.size()); }
 };
 
 class Hud {
  public:
-  // Throws std::invalid_argument when the series' vectors differ in length.
+  // Throws std::invalid_argument when the series' vectors differ in length
+  // (wave may also be empty).
   Hud(HudLabels labels, HudSeries series);
   ~Hud();
 
@@ -35,6 +39,10 @@ class Hud {
   void draw(int k, mjrRect viewport, const mjrContext* con);
 
   const HudSeries& series() const { return series_; }
+  const HudLabels& labels() const { return labels_; }
+
+  // The HUD's values of frame k in three short lines (contact sheets).
+  std::string caption(int k) const;
 
  private:
   // Fills one panel with series a (solid) and its reference b (dashed

@@ -49,7 +49,8 @@ void write_png(const std::string& path, const RgbImage& image, int compression) 
   png_write_info(png, info);
   const size_t row = static_cast<size_t>(image.width) * 3;
   for (int r = 0; r < image.height; ++r) {
-    png_write_row(png, const_cast<png_bytep>(image.rgb.data() + r * row));
+    const int src = image.bottom_up ? image.height - 1 - r : r;
+    png_write_row(png, const_cast<png_bytep>(image.rgb.data() + src * row));
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);

@@ -12,19 +12,22 @@
 
 namespace auvdive::render {
 
-// One frame: top-down RGB, width * height * 3 bytes.
+// One frame: RGB, width * height * 3 bytes, rows top-down (or bottom-up,
+// OpenGL's order, when bottom_up is set).
 struct RgbImage {
   int width = 0;
   int height = 0;
   std::vector<unsigned char> rgb;
+  bool bottom_up = false;
 };
 
-// Writes an 8-bit RGB PNG with zlib level `compression` (0-9; 1 is fast
+// Writes an 8-bit RGB PNG (top row first whatever the image's row order)
+// with zlib level `compression` (0-9; 1 is fast
 // and still about three times smaller than raw). Throws
 // std::runtime_error naming the file on failure.
 void write_png(const std::string& path, const RgbImage& image, int compression = 1);
 
-// Reads an 8-bit RGB or RGBA PNG into RGB (for tests and checks). Throws
+// Reads an 8-bit RGB or RGBA PNG into top-down RGB (for tests and checks). Throws
 // std::runtime_error naming the file on failure.
 RgbImage read_png(const std::string& path);
 

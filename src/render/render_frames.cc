@@ -9,6 +9,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include "src/render/contact_sheet.h"
 #include "src/render/frame_renderer.h"
 #include "src/render/png_writer.h"
 #include "src/render/render_run.h"
@@ -103,13 +104,94 @@ FrameSchedule schedule_frames(const Trajectory& tr, const mjModel* m, double fps
 }
 
 HudLabels hud_labels(const Scenario& s) {
-  return HudLabels{s.controller.type, s.observer.type, sea_label(s.waves)};
+  HudLabels l{s.controller.type, s.observer.type, sea_label(s.waves), ""};
+  if (s.waves.load_scale != 1.0 && s.waves.spectrum != "none") {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "drawn and felt x%.3g (waves.load_scale)", s.waves.load_scale);
+    l.note = buf;
+  }
+  return l;
 }
+
+std::shared_ptr<const ocean::WaveField> felt_sea(std::shared_ptr<const ocean::WaveField> waves,
+                                                 double scale) {
+  if (!waves || waves->is_calm() || scale == 1.0) return waves;
+  if (scale == 0.0) return ocean::WaveField::calm();
+  std::vector<ocean::WaveComponent> c = waves->components();
+  for (ocean::WaveComponent& w : c) w.amplitude *= scale;
+  return std::make_shared<const ocean::WaveField>(waves->spec(), std::move(c));
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Frame buffers handed to the encoder and the writers, reused once they
+// are done with them.
+class FramePool {
+ public:
+  FramePool(int width, int height) : width_(width), height_(height) {}
+  std::shared_ptr<RgbImage> take() {
+    for (auto& f : frames_) {
+      if (f.use_count() == 1) return f;
+    }
+    auto f = std::make_shared<RgbImage>();
+    f->width = width_;
+    f->height = height_;
+    f->bottom_up = true;
+    f->rgb.resize(static_cast<size_t>(width_) * height_ * 3);
+    frames_.push_back(f);
+    return f;
+  }
+
+ private:
+  int width_, height_;
+  std::vector<std::shared_ptr<RgbImage>> frames_;
+};
+
+// The encoder for out_dir/video.mp4, or null with *note saying why not.
+std::unique_ptr<VideoEncoder> open_video(const RenderOptions& opt, const std::string& out_dir,
+                                         int width, int height, double fps, std::string* path,
+                                         std::string* note) {
+  if (!opt.make_video) {
+    *note = "no video.mp4: not asked for";
+    return nullptr;
+  }
+  const char* path_env = std::getenv("PATH");
+  const std::string ffmpeg = find_program(opt.ffmpeg, path_env ? path_env : "");
+  if (ffmpeg.empty()) {
+    *note = "no video.mp4: ffmpeg ('" + opt.ffmpeg + "') was not found" +
+            (opt.ffmpeg.find('/') == std::string::npos ? " in PATH" : "") +
+            "; install ffmpeg (scripts/setup) and run `auvdive render` again";
+    return nullptr;
+  }
+  if (!ffmpeg_has_libx264(ffmpeg)) {
+    *note = "no video.mp4: " + ffmpeg + " has no libx264 (H.264) encoder";
+    return nullptr;
+  }
+  VideoSettings vs;
+  vs.ffmpeg_path = ffmpeg;
+  vs.output = (fs::path(out_dir) / "video.mp4").string();
+  vs.width = width;
+  vs.height = height;
+  vs.fps = fps;
+  vs.preset = opt.video_preset;
+  vs.crf = opt.video_crf;
+  vs.bottom_up = true;
+  *path = vs.output;
+  return std::make_unique<VideoEncoder>(vs);
+}
+
+}  // namespace
 
 RenderReport render_trajectory(const Scenario& s, const Trajectory& tr,
                                std::shared_ptr<const ocean::WaveField> waves,
                                const std::string& out_dir, const RenderOptions& opt) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
 
   // options over the scenario's render settings
   RenderReport rep;
@@ -122,75 +204,101 @@ RenderReport render_trajectory(const Scenario& s, const Trajectory& tr,
   const std::string camera = opt.camera.empty() ? s.render.camera : opt.camera;
   if (!parse_camera_view(camera, &style.camera)) {
     throw std::invalid_argument("render: unknown camera '" + camera +
-                                "' (expected side, chase, below or above)");
+                                "' (expected profile, side, chase, below or above)");
   }
   if (opt.png_compression < 0 || opt.png_compression > 9) {
     throw std::invalid_argument("render: PNG compression must be 0..9");
   }
+  const bool png_frames = opt.png_frames < 0 ? s.render.frames : opt.png_frames > 0;
   if (!waves) waves = ocean::WaveField::calm();
+  // the sea the vehicle felt
+  waves = felt_sea(std::move(waves), s.waves.load_scale);
 
-  // the renderer (model, sea, context) and the frames to draw
+  // the frames to draw, the wave above the hull and the profile's framing
   const std::string model_path = opt.model.empty() ? s.model_path() : opt.model;
+  FrameSchedule schedule;
+  {
+    RenderModel probe_model(model_path, SeaPatchSpec{60, 35, 2, 2, 1.0}, 16, 16);
+    schedule = schedule_frames(tr, probe_model.model(), rep.fps, s.duration);
+    double z_min = 0.0, ref_max = 0.0;
+    const int hull = probe_model.parts().hull_body;
+    for (int k = 0; k < schedule.frames(); ++k) {
+      probe_model.set_qpos(schedule.qpos[k].data());
+      const double* x = probe_model.data()->xpos + 3 * hull;
+      schedule.hud.wave.push_back(waves->elevation(schedule.t[k], x[0], -x[1]));
+      z_min = std::min(z_min, x[2]);
+      ref_max = std::max(ref_max, schedule.hud.depth_ref[k]);
+    }
+    profile_framing(z_min, ref_max, elevation_bound(*waves), &style);
+  }
   FrameRenderer renderer(model_path, waves, style);
-  const FrameSchedule schedule = schedule_frames(tr, renderer.model().model(), rep.fps, s.duration);
   rep.frames = schedule.frames();
   Hud hud(hud_labels(s), schedule.hud);
 
-  // outputs: frames/ emptied of older frames, the video encoder if ffmpeg is there
+  // outputs: frames/ (when asked) emptied of older frames, the video
+  // encoder if ffmpeg is there, the contact sheet
   const fs::path frames_dir = fs::path(out_dir) / "frames";
-  fs::create_directories(frames_dir);
-  clear_old_frames(frames_dir);
-  rep.frames_dir = frames_dir.string();
-  std::unique_ptr<VideoEncoder> video;
-  if (opt.make_video) {
-    const char* path_env = std::getenv("PATH");
-    const std::string ffmpeg = find_program(opt.ffmpeg, path_env ? path_env : "");
-    if (ffmpeg.empty()) {
-      rep.video_note = "no video.mp4: ffmpeg ('" + opt.ffmpeg + "') was not found" +
-                       (opt.ffmpeg.find('/') == std::string::npos ? " in PATH" : "") +
-                       "; install ffmpeg (scripts/setup) and run `auvdive render` again";
-    } else if (!ffmpeg_has_libx264(ffmpeg)) {
-      rep.video_note = "no video.mp4: " + ffmpeg + " has no libx264 (H.264) encoder";
-    } else {
-      VideoSettings vs;
-      vs.ffmpeg_path = ffmpeg;
-      vs.output = (fs::path(out_dir) / "video.mp4").string();
-      vs.width = rep.width;
-      vs.height = rep.height;
-      vs.fps = rep.fps;
-      vs.preset = opt.video_preset;
-      video = std::make_unique<VideoEncoder>(vs);
-      rep.video_path = vs.output;
-    }
-  } else {
-    rep.video_note = "no video.mp4: not asked for";
+  if (png_frames) {
+    fs::create_directories(frames_dir);
+    clear_old_frames(frames_dir);
+    rep.frames_dir = frames_dir.string();
+  } else if (fs::is_directory(frames_dir)) {
+    clear_old_frames(frames_dir);  // frames of an older render would not match this one
+    std::error_code ec;
+    fs::remove(frames_dir, ec);  // only if empty
   }
-  PngWriterPool pngs(opt.png_threads, 2 * std::max(1, opt.png_threads) + 2, opt.png_compression);
+  std::unique_ptr<VideoEncoder> video =
+      open_video(opt, out_dir, rep.width, rep.height, rep.fps, &rep.video_path, &rep.video_note);
+  std::unique_ptr<PngWriterPool> pngs;
+  if (png_frames) {
+    pngs = std::make_unique<PngWriterPool>(opt.png_threads, 2 * std::max(1, opt.png_threads) + 2,
+                                           opt.png_compression);
+  }
+  std::unique_ptr<ContactSheet> sheet;
+  if (opt.contact_sheet) sheet = std::make_unique<ContactSheet>(rep.frames, rep.width, rep.height);
+  FramePool pool(rep.width, rep.height);
 
   // draw, read back, hand on
   ProgressBar bar("render", rep.frames, opt.quiet);
   for (int k = 0; k < rep.frames; ++k) {
+    auto t0 = Clock::now();
     renderer.draw(schedule.t[k], schedule.qpos[k].data(), schedule.hud.depth_ref[k], &hud, k);
-    auto image = std::make_shared<RgbImage>();
-    image->width = rep.width;
-    image->height = rep.height;
-    image->rgb.resize(static_cast<size_t>(rep.width) * rep.height * 3);
-    renderer.read_rgb(image->rgb.data());
+    rep.stages.draw += seconds_since(t0);
+    t0 = Clock::now();
+    std::shared_ptr<RgbImage> image = pool.take();
+    renderer.read_rgb_bottom_up(image->rgb.data());
+    rep.stages.read += seconds_since(t0);
+    if (sheet && sheet->wants(k)) {
+      t0 = Clock::now();
+      sheet->add(k, *image, hud.caption(k));
+      rep.stages.sheet += seconds_since(t0);
+    }
+    t0 = Clock::now();
     std::shared_ptr<const RgbImage> shared = image;
-    pngs.push((frames_dir / frame_name(k)).string(), shared);
-    if (video && !video->push(shared)) break;
+    if (pngs) pngs->push((frames_dir / frame_name(k)).string(), shared);
+    const bool fed = !video || video->push(shared);
+    rep.stages.wait += seconds_since(t0);
+    if (!fed) break;
     bar.update(k + 1, std::to_string(k + 1) + "/" + std::to_string(rep.frames) + " frames");
   }
+  rep.stages.sea = renderer.sea_seconds();
+  rep.stages.draw -= rep.stages.sea;
 
-  // wait for the writers and the encoder
-  pngs.finish();
+  // the contact sheet, then wait for the writers and the encoder
+  if (sheet) {
+    const auto t0 = Clock::now();
+    rep.contact_sheet = (fs::path(out_dir) / "contact_sheet.png").string();
+    sheet->write(renderer, rep.contact_sheet);
+    rep.stages.sheet += seconds_since(t0);
+  }
+  if (pngs) pngs->finish();
   if (video) {
     const std::string failure = video->finish();
     if (!failure.empty()) throw std::runtime_error("video encoding failed: " + failure);
     rep.video = true;
   }
   bar.finish(std::to_string(rep.frames) + " frames");
-  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rep.seconds = seconds_since(start);
   return rep;
 }
 

@@ -27,17 +27,21 @@ bool has_skybox(const mjModel* m) {
 
 // The wrapper: includes the vehicle, adds the sea heightfield (no
 // contacts, no mass), a water-coloured sky gradient and a sun.
-std::string wrapper_xml(const std::string& vehicle_file, const SeaPatchSpec& sea, bool add_sky) {
+std::string wrapper_xml(const std::string& vehicle_file, const SeaPatchSpec& sea, bool add_sky,
+                        SkyStyle sky) {
   std::ostringstream x;
   x << "<mujoco model=\"auvdive_render\">\n"
     << "  <include file=\"" << vehicle_file << "\"/>\n"
     << "  <asset>\n"
     << "    <hfield name=\"" << kSeaName << "\" nrow=\"" << sea.rows << "\" ncol=\"" << sea.columns
     << "\" size=\"" << sea.half_length << " " << sea.half_width << " " << 2.0 * sea.max_elevation
-    << " 0.01\"/>\n";
+    << " " << sea.base << "\"/>\n";
   if (add_sky) {
-    x << "    <texture name=\"auvdive_render_sky\" type=\"skybox\" builtin=\"gradient\""
-      << " rgb1=\"0.35 0.62 0.78\" rgb2=\"0.01 0.06 0.13\" width=\"256\" height=\"256\"/>\n";
+    const char* colours = sky == SkyStyle::kLight
+                              ? " rgb1=\"0.78 0.88 0.97\" rgb2=\"0.60 0.76 0.90\""
+                              : " rgb1=\"0.35 0.62 0.78\" rgb2=\"0.01 0.06 0.13\"";
+    x << "    <texture name=\"auvdive_render_sky\" type=\"skybox\" builtin=\"gradient\"" << colours
+      << " width=\"256\" height=\"256\"/>\n";
   }
   x << "  </asset>\n"
     << "  <worldbody>\n"
@@ -96,10 +100,10 @@ VehicleParts find_vehicle_parts(const mjModel* m, const std::string& model_path)
 }
 
 RenderModel::RenderModel(const std::string& mjcf_path, const SeaPatchSpec& sea, int width,
-                         int height)
+                         int height, SkyStyle sky)
     : path_(mjcf_path), sea_(sea) {
   if (sea.columns < 2 || sea.rows < 2 || !(sea.half_length > 0) || !(sea.half_width > 0) ||
-      !(sea.max_elevation > 0)) {
+      !(sea.max_elevation > 0) || !(sea.base > 0)) {
     throw std::invalid_argument("render: bad sea patch (needs >= 2 x 2 points and positive sizes)");
   }
   namespace fs = std::filesystem;
@@ -119,7 +123,7 @@ RenderModel::RenderModel(const std::string& mjcf_path, const SeaPatchSpec& sea, 
   // the wrapper, as a virtual file beside the vehicle file (MuJoCo
   // resolves the include against the wrapper's directory)
   const fs::path vehicle_path(mjcf_path);
-  const std::string xml = wrapper_xml(vehicle_path.filename().string(), sea, add_sky);
+  const std::string xml = wrapper_xml(vehicle_path.filename().string(), sea, add_sky, sky);
   const std::string wrapper_name = "auvdive_render_wrapper.xml";
   const fs::path dir = vehicle_path.parent_path();
   const std::string wrapper_path =

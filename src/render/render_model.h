@@ -21,6 +21,16 @@ struct SeaPatchSpec {
   // |eta| the heightfield can show [m] (clipped beyond); 0: from the waves
   // (sea_surface.h, elevation_bound)
   double max_elevation = 0.0;
+  // depth of the heightfield's solid below -max_elevation [m]: thin for a
+  // surface seen from above or below, deep for the profile view, where its
+  // near side wall is the water and its top edge the wave profile
+  double base = 0.01;
+};
+
+// The sky the renderer adds when the model has none.
+enum class SkyStyle {
+  kDeep,   // a dark water-coloured gradient (views under and through the surface)
+  kLight,  // a light blue sky (the profile view: sky, surface line and water distinct)
 };
 
 // The hull and elevators found in the model by name.
@@ -41,7 +51,8 @@ class RenderModel {
   // Loads `mjcf_path` with the renderer's additions and an offscreen
   // buffer of width x height. Throws std::runtime_error with MuJoCo's
   // message when the file does not load.
-  RenderModel(const std::string& mjcf_path, const SeaPatchSpec& sea, int width, int height);
+  RenderModel(const std::string& mjcf_path, const SeaPatchSpec& sea, int width, int height,
+              SkyStyle sky = SkyStyle::kDeep);
   ~RenderModel();
   RenderModel(const RenderModel&) = delete;
   RenderModel& operator=(const RenderModel&) = delete;

@@ -1,6 +1,7 @@
 // render_run_directory: the files of a run directory to frames and video.
 #include "src/render/render_run.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -52,14 +53,26 @@ int render_run_directory(const std::string& run_dir, const RenderOptions& opt) {
 
   // the outcome; a missing encoder is said, not failed
   if (!rep.video_note.empty() && opt.make_video) {
-    std::fprintf(stderr, "auvdive render: %s (the frames are in %s)\n", rep.video_note.c_str(),
-                 rep.frames_dir.c_str());
+    std::fprintf(stderr, "auvdive render: %s%s%s%s\n", rep.video_note.c_str(),
+                 rep.frames_dir.empty() ? "" : " (the frames are in ", rep.frames_dir.c_str(),
+                 rep.frames_dir.empty() ? "" : ")");
   }
   if (!opt.quiet) {
-    std::printf("rendered %d frames %dx%d at %g fps in %.1f s (%.1f frames/s): %s%s%s\n",
-                rep.frames, rep.width, rep.height, rep.fps, rep.seconds,
-                rep.seconds > 0 ? rep.frames / rep.seconds : 0.0, rep.frames_dir.c_str(),
-                rep.video ? ", " : "", rep.video ? rep.video_path.c_str() : "");
+    std::string wrote;
+    for (const std::string* w : {&rep.video_path, &rep.contact_sheet, &rep.frames_dir}) {
+      if (w->empty() || (w == &rep.video_path && !rep.video)) continue;
+      wrote += (wrote.empty() ? "" : ", ") + *w;
+    }
+    std::printf("rendered %d frames %dx%d at %g fps in %.1f s (%.1f frames/s): %s\n", rep.frames,
+                rep.width, rep.height, rep.fps, rep.seconds,
+                rep.seconds > 0 ? rep.frames / rep.seconds : 0.0, wrote.c_str());
+    const RenderStages& st = rep.stages;
+    const double n = std::max(1, rep.frames);
+    std::printf(
+        "  per frame [ms]: sea %.1f, draw %.1f, read-back %.1f, waiting for the encoder %.1f, "
+        "contact sheet %.1f\n",
+        1e3 * st.sea / n, 1e3 * st.draw / n, 1e3 * st.read / n, 1e3 * st.wait / n,
+        1e3 * st.sheet / n);
   }
   return 0;
 }

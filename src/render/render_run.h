@@ -1,8 +1,16 @@
-// Rendering a run: the frames of trajectory.csv as PNG files and an H.264
-// video, headless.
+// Rendering a run: the frames of trajectory.csv as an H.264 video, a
+// contact sheet and, when asked, PNG files, headless.
 //
-//   run_dir/frames/frame_00000.png ...   one PNG per frame
 //   run_dir/video.mp4                    H.264, yuv420p, at the frame rate
+//   run_dir/contact_sheet.png            9 frames at evenly spaced times with their HUD values
+//   run_dir/frames/frame_00000.png ...   one PNG per frame (only when asked:
+//                                        --frames or render.frames: true)
+//
+// The frames go to ffmpeg raw through a pipe as OpenGL reads them (bottom
+// row first; ffmpeg flips them), encoded alongside the drawing. The sea
+// drawn is the sea whose loads the vehicle felt: the run's wave field with
+// its amplitudes times waves.load_scale (the MuJoCo plant scales the wave
+// kinematics by it), and the HUD says so when the scale is not 1.
 //
 // Frame k shows the time k / fps, from 0 while k / fps is before the end
 // of the run (the scenario's duration, or the last trajectory row if the
@@ -26,17 +34,29 @@
 namespace auvdive::render {
 
 struct RenderOptions {
-  double fps = 0.0;               // frames per second; 0: the scenario's render.fps
-  int width = 0;                  // frame size [px]; 0: the scenario's render.width
-  int height = 0;                 //                   0: the scenario's render.height
-  std::string camera;             // side | chase | below | above; "": the scenario's render.camera
-  bool make_video = true;         // also encode video.mp4
+  double fps = 0.0;    // frames per second; 0: the scenario's render.fps
+  int width = 0;       // frame size [px]; 0: the scenario's render.width
+  int height = 0;      //                   0: the scenario's render.height
+  std::string camera;  // profile | side | chase | below | above; "": the scenario's render.camera
+  bool make_video = true;         // encode video.mp4
+  int png_frames = -1;            // frames/*.png: 1 yes, 0 no, -1 the scenario's render.frames
+  bool contact_sheet = true;      // contact_sheet.png
   bool quiet = false;             // no progress bar and no summary line
   std::string ffmpeg = "ffmpeg";  // the encoder program: a name looked up in PATH, or a path
   std::string model;              // MJCF to draw; "": the scenario's plant.model
   int png_compression = 1;        // zlib level of the frames (0-9)
   int png_threads = 1;            // threads compressing frames
-  std::string video_preset = "veryfast";  // x264 preset
+  std::string video_preset = "superfast";  // x264 preset (speed over size: video_encoder.h)
+  int video_crf = 20;                      // x264 quality
+};
+
+// Where the time of a render went [s of wall time on the drawing thread].
+struct RenderStages {
+  double sea = 0.0;    // the heightfield refilled and uploaded, the scene updated
+  double draw = 0.0;   // mjr_render, the insets and the HUD
+  double read = 0.0;   // glReadPixels
+  double wait = 0.0;   // blocked on the encoder's or the PNG writers' queue
+  double sheet = 0.0;  // the contact sheet
 };
 
 // What a render produced.
@@ -44,18 +64,20 @@ struct RenderReport {
   int frames = 0;
   int width = 0, height = 0;
   double fps = 0.0;
-  std::string frames_dir;
-  bool video = false;  // video.mp4 written
+  std::string frames_dir;     // "" when no PNG frames were written
+  bool video = false;         // video.mp4 written
+  std::string contact_sheet;  // its path, "" when none
   std::string video_path;
   std::string video_note;  // why there is no video ("" when there is one)
   double seconds = 0.0;    // wall time of the whole render
+  RenderStages stages;
 };
 
 // The frames to draw: their times, states and HUD series.
 struct FrameSchedule {
   std::vector<double> t;
   std::vector<std::vector<double>> qpos;
-  HudSeries hud;
+  HudSeries hud;  // without the wave series (render_trajectory adds it)
   int frames() const { return static_cast<int>(t.size()); }
 };
 
@@ -66,11 +88,18 @@ struct FrameSchedule {
 // trajectory or a mismatch of nq.
 FrameSchedule schedule_frames(const Trajectory& tr, const mjModel* m, double fps, double t_end);
 
-// The HUD's fixed labels for a scenario: controller, observer, sea state.
+// The HUD's fixed labels for a scenario: controller, observer, sea state,
+// and what waves.load_scale scaled when it is not 1.
 HudLabels hud_labels(const Scenario& s);
 
-// Renders `tr` of scenario `s` with the sea `waves` into out_dir (frames/
-// and video.mp4). Throws std::invalid_argument for bad options or input
+// The sea the vehicle felt: `waves` with every amplitude times `scale`
+// (the same field when scale is 1; calm when it is 0).
+std::shared_ptr<const ocean::WaveField> felt_sea(std::shared_ptr<const ocean::WaveField> waves,
+                                                 double scale);
+
+// Renders `tr` of scenario `s` with the sea `waves` (unscaled: the
+// scenario's load scale is applied here) into out_dir (video.mp4,
+// contact_sheet.png, frames/ when asked). Throws std::invalid_argument for bad options or input
 // and std::runtime_error when rendering or writing fails. A missing
 // ffmpeg (or one without libx264) is not an error: the report says why
 // there is no video.
@@ -81,8 +110,8 @@ RenderReport render_trajectory(const Scenario& s, const Trajectory& tr,
 // Re-renders a run directory from its scenario.yaml and trajectory.csv,
 // with the sea rebuilt from the scenario (the same seed gives the same
 // sea). Prints the outcome (and any error) and returns the exit status:
-// 0 rendered (also when ffmpeg is missing: the frames are written and a
-// message says why there is no video), 2 bad input (no scenario.yaml or
+// 0 rendered (also when ffmpeg is missing: the contact sheet is written
+// and a message says why there is no video), 2 bad input (no scenario.yaml or
 // trajectory.csv, a bad file, bad options, a model that does not match),
 // 1 rendering or encoding failed.
 int render_run_directory(const std::string& run_dir, const RenderOptions& opt);

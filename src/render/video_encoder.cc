@@ -58,6 +58,17 @@ std::string tail_of(const std::string& path, int lines) {
   return out;
 }
 
+// ffmpeg's filters: a flip for bottom-up frames (ffmpeg flips by a negative
+// line stride, no copy) and, for odd sizes only, a pad to even ones
+// (yuv420p).
+std::string video_filter(const VideoSettings& s) {
+  std::string f = s.bottom_up ? "vflip" : "";
+  if (s.width % 2 != 0 || s.height % 2 != 0) {
+    f += std::string(f.empty() ? "" : ",") + "pad=ceil(iw/2)*2:ceil(ih/2)*2";
+  }
+  return f.empty() ? "null" : f;
+}
+
 }  // namespace
 
 std::string find_program(const std::string& program, const std::string& path_env) {
@@ -134,7 +145,7 @@ VideoEncoder::VideoEncoder(const VideoSettings& s) : settings_(s), log_path_(s.o
                                          "-i",
                                          "pipe:0",
                                          "-vf",
-                                         "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                         video_filter(s),
                                          "-c:v",
                                          "libx264",
                                          "-preset",

@@ -33,9 +33,11 @@ struct VideoSettings {
   std::string output;       // video.mp4
   int width = 0, height = 0;
   double fps = 30.0;
-  std::string preset = "veryfast";  // x264 preset
-  int crf = 20;                     // x264 quality (lower is better)
-  int queue = 8;                    // frames waiting for the pipe at most
+  std::string preset = "superfast";  // x264 preset: 1280x720 costs about 7 ms of CPU a
+                                     // frame (veryfast 11 ms) for twice the file size
+  int crf = 20;                      // x264 quality (lower is better)
+  bool bottom_up = false;            // frames come bottom row first (OpenGL): ffmpeg flips them
+  int queue = 8;                     // frames waiting for the pipe at most
 };
 
 class VideoEncoder {
@@ -48,7 +50,7 @@ class VideoEncoder {
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
-  // Queues one frame (width x height, top-down RGB). Blocks while the
+  // Queues one frame (width x height RGB, rows in the settings' order). Blocks while the
   // queue is full. Returns false once ffmpeg has failed (see finish()).
   bool push(std::shared_ptr<const RgbImage> image);
   // Closes the pipe, waits for ffmpeg and returns "" on success, else why

@@ -194,7 +194,9 @@ const std::vector<Field>& schema() {
       integer("render.fps", AUVDIVE_REF(render.fps), 1, 240),
       integer("render.width", AUVDIVE_REF(render.width), 16, 7680),
       integer("render.height", AUVDIVE_REF(render.height), 16, 4320),
-      choice("render.camera", AUVDIVE_REF(render.camera), {"side", "chase", "below", "above"}),
+      choice("render.camera", AUVDIVE_REF(render.camera),
+             {"profile", "side", "chase", "below", "above"}),
+      flag("render.frames", AUVDIVE_REF(render.frames)),
   };
   return fields;
 }

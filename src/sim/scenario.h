@@ -153,7 +153,8 @@ struct ScenarioRender {
   int fps = 30;
   int width = 1280;
   int height = 720;
-  std::string camera = "side";  // side | chase | below | above
+  std::string camera = "profile";  // profile | side | chase | below | above
+  bool frames = false;             // also write frames/frame_NNNNN.png (the video is always made)
 };
 
 struct Scenario {

@@ -1,17 +1,21 @@
 // A run directory rendered whole: duration x fps frames, a video that
-// decodes to as many frames, re-sampling at another rate, no ffmpeg, bad
-// input.
+// decodes to as many frames, no PNG frames unless asked, a contact sheet,
+// re-sampling at another rate, no ffmpeg, bad input; the profile view's
+// surface line and hull where the camera's projection puts them.
 #include "src/render/render_run.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 
+#include "src/render/contact_sheet.h"
+#include "src/render/frame_renderer.h"
 #include "src/render/png_writer.h"
 #include "src/render/video_encoder.h"
 
@@ -65,40 +69,74 @@ RenderOptions quiet_options() {
   return opt;
 }
 
-TEST(RenderRun, FramesAreDurationTimesFpsAndTheVideoDecodesToAsMany) {
-  const fs::path dir = make_run_dir("video", 2.0, 10);
-  ASSERT_EQ(render_run_directory(dir.string(), quiet_options()), 0);
+// The number of frames ffprobe decodes from a video, -1 without ffprobe.
+int decoded_frames(const fs::path& video, std::string* codec = nullptr) {
+  const char* path_env = std::getenv("PATH");
+  const std::string ffprobe = find_program("ffprobe", path_env ? path_env : "");
+  if (ffprobe.empty()) return -1;
+  std::string out;
+  if (run_program(ffprobe,
+                  {"-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                   "stream=codec_name,pix_fmt,nb_read_frames", "-of", "csv=p=0", video.string()},
+                  &out) != 0) {
+    return -2;
+  }
+  if (codec) *codec = out;
+  const size_t comma = out.find_last_of(',');
+  return comma == std::string::npos ? -3 : std::atoi(out.c_str() + comma + 1);
+}
 
-  // 2 s x 10 fps
+TEST(RenderRun, TheVideoHasDurationTimesFpsFramesAndNoPngFramesUnlessAsked) {
+  const fs::path dir = make_run_dir("video", 2.0, 10);
+  // a frames/ directory of an older render with PNG frames goes away
+  fs::create_directories(dir / "frames");
+  std::ofstream(dir / "frames" / "frame_00000.png") << "old";
+  ASSERT_EQ(render_run_directory(dir.string(), quiet_options()), 0);
+  EXPECT_FALSE(fs::exists(dir / "frames"));
+
+  // the video: H.264, yuv420p, 2 s x 10 fps = 20 frames when decoded
+  ASSERT_TRUE(fs::exists(dir / "video.mp4"));
+  EXPECT_FALSE(fs::exists(dir / "video.mp4.log"));
+  std::string codec;
+  const int n = decoded_frames(dir / "video.mp4", &codec);
+  if (n == -1) GTEST_SKIP() << "no ffprobe to decode the video";
+  EXPECT_EQ(n, 20);
+  EXPECT_THAT(codec, testing::HasSubstr("h264,"));
+  EXPECT_THAT(codec, testing::HasSubstr("yuv420p"));
+
+  // the contact sheet: 3 x 3 tiles of a third of the frame
+  const RgbImage sheet = read_png((dir / "contact_sheet.png").string());
+  EXPECT_EQ(sheet.width, 3 * (160 / 3));
+  EXPECT_EQ(sheet.height, 3 * (96 / 3));
+}
+
+TEST(RenderRun, PngFramesWhenAskedAreDurationTimesFps) {
+  const fs::path dir = make_run_dir("png_frames", 2.0, 10);
+  RenderOptions opt = quiet_options();
+  opt.png_frames = 1;
+  ASSERT_EQ(render_run_directory(dir.string(), opt), 0);
   EXPECT_EQ(count_frames(dir), 20);
-  EXPECT_TRUE(fs::exists(dir / "frames" / "frame_00000.png"));
-  EXPECT_TRUE(fs::exists(dir / "frames" / "frame_00019.png"));
   const RgbImage first = read_png((dir / "frames" / "frame_00000.png").string());
   EXPECT_EQ(first.width, 160);
   EXPECT_EQ(first.height, 96);
+  // the video agrees on the frame count
+  const int n = decoded_frames(dir / "video.mp4");
+  if (n != -1) {
+    EXPECT_EQ(n, 20);
+  }
 
-  // the video: H.264, yuv420p, 20 frames when decoded
-  ASSERT_TRUE(fs::exists(dir / "video.mp4"));
-  EXPECT_FALSE(fs::exists(dir / "video.mp4.log"));
-  const char* path_env = std::getenv("PATH");
-  const std::string ffprobe = find_program("ffprobe", path_env ? path_env : "");
-  if (ffprobe.empty()) GTEST_SKIP() << "no ffprobe to decode the video";
-  std::string out;
-  ASSERT_EQ(run_program(ffprobe,
-                        {"-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
-                         "stream=codec_name,pix_fmt,nb_read_frames", "-of", "csv=p=0",
-                         (dir / "video.mp4").string()},
-                        &out),
-            0);
-  EXPECT_THAT(out, testing::HasSubstr("h264,"));
-  EXPECT_THAT(out, testing::HasSubstr("yuv420p"));
-  EXPECT_THAT(out, testing::HasSubstr(",20"));
+  // and render.frames: true asks for them too
+  const fs::path dir2 = make_run_dir("png_frames_key", 1.0, 10);
+  std::ofstream(dir2 / "scenario.yaml", std::ios::app) << "  frames: true\n";
+  ASSERT_EQ(render_run_directory(dir2.string(), quiet_options()), 0);
+  EXPECT_EQ(count_frames(dir2), 10);
 }
 
 TEST(RenderRun, AnotherRateResamplesAndClearsOldFrames) {
   const fs::path dir = make_run_dir("resample", 2.0, 10);
   RenderOptions opt = quiet_options();
   opt.make_video = false;
+  opt.png_frames = 1;
   opt.fps = 15;
   ASSERT_EQ(render_run_directory(dir.string(), opt), 0);
   EXPECT_EQ(count_frames(dir), 30);
@@ -107,7 +145,7 @@ TEST(RenderRun, AnotherRateResamplesAndClearsOldFrames) {
   EXPECT_EQ(count_frames(dir), 10);  // frames 10..29 of the first render removed
 }
 
-TEST(RenderRun, WithoutFfmpegFramesAndAClearMessageAndStatusZero) {
+TEST(RenderRun, WithoutFfmpegAContactSheetAClearMessageAndStatusZero) {
   const fs::path dir = make_run_dir("no_ffmpeg", 1.0, 10);
   RenderOptions opt = quiet_options();
   opt.ffmpeg = "/nonexistent/bin/ffmpeg";
@@ -115,7 +153,8 @@ TEST(RenderRun, WithoutFfmpegFramesAndAClearMessageAndStatusZero) {
   const int status = render_run_directory(dir.string(), opt);
   const std::string err = testing::internal::GetCapturedStderr();
   EXPECT_EQ(status, 0);
-  EXPECT_EQ(count_frames(dir), 10);
+  EXPECT_FALSE(fs::exists(dir / "frames"));
+  EXPECT_TRUE(fs::exists(dir / "contact_sheet.png"));
   EXPECT_FALSE(fs::exists(dir / "video.mp4"));
   EXPECT_THAT(err, testing::HasSubstr("no video.mp4"));
   EXPECT_THAT(err, testing::HasSubstr("/nonexistent/bin/ffmpeg"));
@@ -162,6 +201,124 @@ TEST(RenderRun, BadInputIsStatusTwoWithTheReason) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(render_run_directory(dir.string(), opt), 2);
   EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("unknown camera 'top'"));
+}
+
+// Pixel (column, row) of a top-down image.
+const unsigned char* pixel(const RgbImage& img, double column, double row) {
+  const int c = std::clamp(static_cast<int>(std::lround(column)), 0, img.width - 1);
+  const int r = std::clamp(static_cast<int>(std::lround(row)), 0, img.height - 1);
+  return img.rgb.data() + (static_cast<size_t>(r) * img.width + c) * 3;
+}
+
+TEST(ProfileView, SurfaceLineHullAndReferenceAppearWhereTheProjectionPutsThem) {
+  // a regular following sea (no change across the course), the hull at
+  // 3.5 m, a camera framing 0.4 m crests down to 4.9 m
+  const auto waves = ocean::WaveField::regular(0.4, 2.5, 0.0);  // 9.9 m long
+  FrameStyle st;
+  st.width = 320;
+  st.height = 180;
+  st.fin_insets = false;  // they cover part of the sky
+  profile_framing(-3.5, 3.5, elevation_bound(*waves), &st);
+  FrameRenderer r(kFixture, waves, st);
+  const std::vector<double> q = {0.0, 0.0, 0.0, 0.2, -0.2};
+  const double t = 1.3;
+  r.draw(t, q.data(), 3.5);
+  RgbImage img;
+  img.width = st.width;
+  img.height = st.height;
+  img.rgb.resize(static_cast<size_t>(st.width) * st.height * 3);
+  r.read_rgb(img.rgb.data());
+  write_png((fs::temp_directory_path() / "auvdive_render_tests" / "profile.png").string(), img);
+
+  // the hull's centre: the fixture's yellow (0.95 0.75 0.1), lit
+  double col = 0, row = 0;
+  const double hull[3] = {0.0, 0.0, -3.5};
+  ASSERT_TRUE(r.project(hull, &col, &row));
+  ASSERT_GT(col, 0);
+  ASSERT_LT(col, st.width);
+  const unsigned char* h = pixel(img, col, row);
+  EXPECT_GT(h[0], 150) << "hull pixel " << int(h[0]) << " " << int(h[1]) << " " << int(h[2]);
+  EXPECT_GT(h[1], 100);
+  EXPECT_LT(h[2], 80);
+
+  // the surface line (white) over the track, at the elevation of the sea
+  // there; light sky above it and dark water below, where the mast and
+  // the hull are not
+  for (double x : {-4.0, -2.0, 2.0, 4.0}) {
+    const double eta = waves->elevation(t, x, 0.0);
+    const double p[3] = {x, r.profile_plane_y(), eta};
+    ASSERT_TRUE(r.project(p, &col, &row));
+    int whitest = 0;
+    for (int dr = -2; dr <= 2; ++dr) {
+      const unsigned char* s = pixel(img, col, row + dr);
+      whitest = std::max(whitest, int(std::min({s[0], s[1], s[2]})));
+    }
+    EXPECT_GT(whitest, 215) << "no surface line at x " << x << " (column " << col << ", row " << row
+                            << ")";
+    const unsigned char* sky = pixel(img, col, row - 8);
+    const unsigned char* water = pixel(img, col, row + 8);
+    EXPECT_GT(sky[2], 180) << "x " << x;
+    EXPECT_GT(sky[0] + sky[1] + sky[2], water[0] + water[1] + water[2] + 200) << "x " << x;
+    EXPECT_GT(water[2], water[0] + 40) << "x " << x;  // water is blue, not grey
+  }
+  // the surface line is where the waves are: a crest's row above a trough's
+  double crest_row = 0, trough_row = 0;
+  double best_hi = -1, best_lo = 1;
+  for (double x = -4; x <= 4; x += 0.25) {
+    const double eta = waves->elevation(t, x, 0.0);
+    const double p[3] = {x, r.profile_plane_y(), eta};
+    double c = 0, rr = 0;
+    r.project(p, &c, &rr);
+    if (eta > best_hi) best_hi = eta, crest_row = rr;
+    if (eta < best_lo) best_lo = eta, trough_row = rr;
+  }
+  EXPECT_LT(crest_row, trough_row - 5);
+
+  // the reference depth: orange (1.0 0.4 0.1) beside the hull
+  const double ref[3] = {3.6, r.profile_plane_y(), -3.5};
+  ASSERT_TRUE(r.project(ref, &col, &row));
+  int orange = 0;
+  for (int dr = -2; dr <= 2; ++dr) {
+    const unsigned char* s = pixel(img, col, row + dr);
+    if (s[0] > 200 && s[1] > 60 && s[1] < 170 && s[2] < 90) ++orange;
+  }
+  EXPECT_GT(orange, 0) << "no reference line at column " << col << ", row " << row;
+}
+
+TEST(ContactSheet, EvenlySpacedFramesAndAveragedTiles) {
+  EXPECT_EQ(contact_sheet_frames(100, 12),
+            (std::vector<int>{0, 9, 18, 27, 36, 45, 54, 63, 72, 81, 90, 99}));
+  EXPECT_EQ(contact_sheet_frames(3, 12), (std::vector<int>{0, 1, 2}));
+  EXPECT_TRUE(contact_sheet_frames(0, 12).empty());
+  // a 4 x 2 image of two colours halves averages to them per tile
+  RgbImage img;
+  img.width = 4;
+  img.height = 2;
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      const unsigned char v = c < 2 ? 10 : 200;
+      img.rgb.insert(img.rgb.end(), {v, static_cast<unsigned char>(r * 100), 7});
+    }
+  }
+  const RgbImage half = downscale(img, 2, 1);
+  EXPECT_EQ(half.rgb, (std::vector<unsigned char>{10, 50, 7, 200, 50, 7}));
+  EXPECT_THROW(downscale(img, 8, 1), std::invalid_argument);
+}
+
+TEST(FeltSea, TheDrawnSeaIsScaledByTheLoadScale) {
+  auto waves = std::make_shared<const ocean::WaveField>(ocean::SeaSpec{});
+  const auto half = felt_sea(waves, 0.5);
+  for (double t : {0.0, 3.0, 7.7}) {
+    EXPECT_NEAR(half->elevation(t, 2.0, 1.0), 0.5 * waves->elevation(t, 2.0, 1.0), 1e-12);
+  }
+  EXPECT_EQ(felt_sea(waves, 1.0), waves);
+  EXPECT_TRUE(felt_sea(waves, 0.0)->is_calm());
+  // the HUD says what was scaled
+  Scenario s;
+  s.waves.spectrum = "pierson-moskowitz";
+  EXPECT_EQ(hud_labels(s).note, "");
+  s.waves.load_scale = 0.5;
+  EXPECT_THAT(hud_labels(s).note, testing::HasSubstr("x0.5 (waves.load_scale)"));
 }
 
 TEST(ScheduleFrames, InterpolatesBetweenRowsAndStopsAtTheEnd) {
@@ -217,6 +374,15 @@ TEST(PngWriter, RoundTrip) {
     EXPECT_EQ(back.height, 5);
     EXPECT_EQ(back.rgb, img.rgb);
   }
+  // a bottom-up image is written top row first
+  RgbImage flipped = img;
+  flipped.bottom_up = true;
+  for (int r = 0; r < 5; ++r) {
+    std::copy(img.rgb.begin() + (4 - r) * 21, img.rgb.begin() + (5 - r) * 21,
+              flipped.rgb.begin() + r * 21);
+  }
+  write_png(path, flipped, 1);
+  EXPECT_EQ(read_png(path).rgb, img.rgb);
   EXPECT_THROW(write_png("/nonexistent/dir/x.png", img), std::runtime_error);
   EXPECT_THROW(read_png("/nonexistent/x.png"), std::runtime_error);
 }
