@@ -1,10 +1,11 @@
 // auvdive sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] [--set k=v]... [--quiet]
-//                          [--only INDEX]
+//                          [--only INDEX] [--render-worst N [--by METRIC]]
 // auvdive merge DIR... --out DIR
 #include <cstdio>
 #include <thread>
 
 #include "src/app/commands.h"
+#include "src/app/render_worst.h"
 #include "src/sim/sweep.h"
 
 namespace auvdive::app {
@@ -18,6 +19,8 @@ struct SweepArgs {
   std::vector<std::string> sets;
   bool quiet = false;
   long only = -1;
+  int render_worst = 0;
+  std::string by = "depth_rmse_settled";
 };
 
 // "I/N" with 1 <= I <= N.
@@ -109,6 +112,9 @@ int sweep_command(const SweepArgs& a) {
         r.errors, opt.out_dir.c_str());
     return 1;
   }
+  if (a.render_worst > 0) {
+    return render_worst_runs(sw, opt.out_dir, a.render_worst, a.by, a.quiet);
+  }
   return 0;
 }
 
@@ -131,6 +137,13 @@ void register_sweep(CLI::App& app, int* exit_code) {
   cmd->add_option("--only", args->only,
                   "Run one index alone: its record on stdout, a run directory with --out")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--render-worst", args->render_worst,
+                  "Then re-run the N worst runs with rendering into OUT/worst/<index>/ (also on "
+                  "a finished directory)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--by", args->by,
+                  "The summary metric of --render-worst, largest worst (default "
+                  "depth_rmse_settled)");
   cmd->callback([args, exit_code] { *exit_code = sweep_command(*args); });
 }
 
