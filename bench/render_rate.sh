@@ -25,19 +25,22 @@ awk -F, -v end="$seconds" 'NR == 1 || $1 + 0 < end' "$run_dir/trajectory.csv" > 
 sed -i "s/^duration: .*/duration: $seconds/" "$work/scenario.yaml"
 
 declare -A rates
-configs=("1280x720 video" "1280x720 video+png" "640x360 video" "640x360 video+png")
+# the last: the view, frames and preset of the render before the profile view
+configs=("1280x720 video" "1280x720 video+png" "640x360 video" "640x360 video+png"
+  "1280x720 side+png+veryfast")
 for ((i = 0; i < repeat; i++)); do
   for c in "${configs[@]}"; do
     size="${c%% *}"
-    frames=""
-    [[ "$c" == *png ]] && frames="--frames"
-    line="$("$bin" render "$work" --size "$size" $frames | grep '^rendered')"
+    extra=()
+    [[ "$c" == *png* ]] && extra+=(--frames)
+    [[ "$c" == *side* ]] && extra+=(--camera side --preset veryfast)
+    line="$("$bin" render "$work" --size "$size" "${extra[@]}" | grep '^rendered')"
     rate="$(sed -E 's/.*\(([0-9.]+) frames\/s\).*/\1/' <<<"$line")"
     rates["$c"]+="$rate "
   done
 done
-printf '%-20s %-28s %s\n' "configuration" "frames/s of each render" "median"
+printf '%-28s %-28s %s\n' "configuration" "frames/s of each render" "median"
 for c in "${configs[@]}"; do
   median="$(tr ' ' '\n' <<<"${rates[$c]}" | grep . | sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}')"
-  printf '%-20s %-28s %s\n' "$c" "${rates[$c]}" "$median"
+  printf '%-28s %-28s %s\n' "$c" "${rates[$c]}" "$median"
 done

@@ -147,10 +147,10 @@ std::string Hud::caption(int k) const {
   k = std::clamp(k, 0, series_.frames() - 1);
   const HudSeries& s = series_;
   char wave[48] = "";
-  if (!s.wave.empty()) std::snprintf(wave, sizeof(wave), "  wave %+.2f m", s.wave[k]);
+  if (!s.wave.empty()) std::snprintf(wave, sizeof(wave), "wave %+.2f m  ", s.wave[k]);
   char buf[256];
   std::snprintf(buf, sizeof(buf),
-                "t %.1f s  depth %.2f m\npitch %+.1f deg%s\nbow %+.1f  stern %+.1f deg", s.t[k],
+                "t %.1f s  depth %.2f m  pitch %+.1f deg\n%sbow %+.1f  stern %+.1f deg", s.t[k],
                 s.depth[k], s.pitch[k] * kRadToDeg, wave, s.bow[k] * kRadToDeg,
                 s.stern[k] * kRadToDeg);
   return buf;

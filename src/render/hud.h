@@ -41,7 +41,7 @@ class Hud {
   const HudSeries& series() const { return series_; }
   const HudLabels& labels() const { return labels_; }
 
-  // The HUD's values of frame k in three short lines (contact sheets).
+  // The HUD's values of frame k in two short lines (contact sheets).
   std::string caption(int k) const;
 
  private:
