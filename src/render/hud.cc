@@ -120,7 +120,7 @@ void Hud::draw(int k, mjrRect viewport, const mjrContext* con) {
                 s.t[k], s.depth[k], s.depth_ref[k], s.pitch[k] * kRadToDeg,
                 s.pitch_ref[k] * kRadToDeg, s.bow[k] * kRadToDeg, s.stern[k] * kRadToDeg,
                 wave_text);
-  mjr_overlay(mjFONT_SHADOW, mjGRID_TOPLEFT, viewport, names, values, con);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, names, values, con);
 
   // top right: who controls, in what sea
   char run_names[64], run_values[768];
@@ -129,7 +129,7 @@ void Hud::draw(int k, mjrRect viewport, const mjrContext* con) {
   std::snprintf(run_values, sizeof(run_values), "%s\n%s\n%s%s%s", labels_.controller.c_str(),
                 labels_.observer.c_str(), labels_.sea.c_str(), note ? "\n" : "",
                 labels_.note.c_str());
-  mjr_overlay(mjFONT_SHADOW, mjGRID_TOPRIGHT, viewport, run_names, run_values, con);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, run_names, run_values, con);
 
   // bottom right: the panels, stacked
   fill_panel(depth_fig_.get(), s.depth, s.depth_ref, 1.0, k);
