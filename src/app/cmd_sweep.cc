@@ -1,5 +1,5 @@
 // auvdive sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] [--set k=v]... [--quiet]
-//                          [--only INDEX]
+//                          [--only INDEX] [--render-worst N [--by METRIC]]
 // auvdive merge DIR... --out DIR
 #include <cstdio>
 #include <set>
@@ -8,6 +8,7 @@
 #include "src/app/commands.h"
 #include "src/sim/interrupt.h"
 #include "src/sim/run_directory.h"
+#include "src/app/render_worst.h"
 #include "src/sim/sweep.h"
 
 namespace auvdive::app {
@@ -21,6 +22,8 @@ struct SweepArgs {
   std::vector<std::string> sets;
   bool quiet = false;
   long only = -1;
+  int render_worst = 0;
+  std::string by = "depth_rmse_settled";
 };
 
 // "I/N" with 1 <= I <= N.
@@ -126,6 +129,10 @@ int sweep_command(const SweepArgs& a) {
         r.errors, opt.out_dir.c_str());
     return 1;
   }
+  if (a.render_worst > 0) {
+    const int worst = render_worst_runs(sw, opt.out_dir, a.render_worst, a.by, a.quiet);
+    if (worst != 0) return worst;
+  }
   return r.figure_error.empty() ? 0 : 1;
 }
 
@@ -148,6 +155,13 @@ void register_sweep(CLI::App& app, int* exit_code) {
   cmd->add_option("--only", args->only,
                   "Run one index alone: its record on stdout, a run directory with --out")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--render-worst", args->render_worst,
+                  "Then re-run the N worst runs with rendering into OUT/worst/<index>/ (also on "
+                  "a finished directory)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--by", args->by,
+                  "The summary metric of --render-worst, largest worst (default "
+                  "depth_rmse_settled)");
   cmd->callback([args, exit_code] { *exit_code = sweep_command(*args); });
 }
 

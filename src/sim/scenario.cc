@@ -241,10 +241,12 @@ const std::vector<Field>& schema() {
       integer("render.width", AUVDIVE_REF(render.width), 16, 7680),
       integer("render.height", AUVDIVE_REF(render.height), 16, 4320),
       choice<RenderCamera>("render.camera", AUVDIVE_REF(render.camera),
-                           {{"side", RenderCamera::kSide},
+                           {{"profile", RenderCamera::kProfile},
+                            {"side", RenderCamera::kSide},
                             {"chase", RenderCamera::kChase},
                             {"below", RenderCamera::kBelow},
                             {"above", RenderCamera::kAbove}}),
+      flag("render.frames", AUVDIVE_REF(render.frames)),
   };
   return fields;
 }
