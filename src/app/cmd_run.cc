@@ -1,12 +1,14 @@
 // auvdive run SCENARIO.yaml [--out DIR] [--set key=value]... [--render [--fps F]
-//             [--size WxH] [--camera C]] [--quiet]
+//             [--size WxH] [--camera C] [--frames]] [--quiet]
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "src/app/commands.h"
 #include "src/render/render_run.h"
+#include "src/sim/interrupt.h"
 #include "src/sim/run.h"
+#include "src/sim/run_directory.h"
 #include "src/sim/scenario.h"
 
 namespace auvdive::app {
@@ -21,9 +23,11 @@ struct RunArgs {
   double fps = 0;
   std::string size;
   std::string camera;
+  bool frames = false;
 };
 
 int run_command(const RunArgs& a) {
+  install_interrupt_handlers();  // SIGINT/SIGTERM stop the run with status "interrupted"
   std::vector<Override> overrides;
   for (const auto& s : a.sets) overrides.push_back(parse_override(s));
   // the render options are scenario keys, so the trajectory is recorded at
@@ -38,13 +42,14 @@ int run_command(const RunArgs& a) {
     overrides.push_back({"render.height", std::to_string(h)});
   }
   if (!a.camera.empty()) overrides.push_back({"render.camera", a.camera});
+  if (a.frames) overrides.push_back({"render.frames", "true"});
   const Scenario s = load_scenario(a.scenario, overrides);
   if (a.render && s.plant.type != PlantType::kMujoco) {
     throw ScenarioError(a.scenario + ": --render draws MuJoCo runs; plant.type is '" +
                         choice_name("plant.type", s.plant.type) + "' (expected 'mujoco')");
   }
   RunOptions opt;
-  opt.out_dir = a.out.empty() ? "renders/" + s.name : a.out;
+  opt.out_dir = a.out.empty() ? default_output_directory(a.scenario, s.name) : a.out;
   opt.quiet = a.quiet;
   opt.progress_label = s.name;
   const RunOutcome r = execute_run(s, opt);
@@ -61,6 +66,14 @@ int run_command(const RunArgs& a) {
         m.max_abs_pitch * 180 / M_PI, m.max_abs_bow * 180 / M_PI, m.max_abs_stern * 180 / M_PI,
         m.constraint_violations);
     std::printf("  wrote %s\n", opt.out_dir.c_str());
+  }
+  if (r.status == kInterruptedStatus) {
+    std::fprintf(stderr,
+                 "auvdive run: %s: interrupted by signal %d at t = %.1f s (summary.json says "
+                 "\"interrupted\"; the rows so far are in %s)\n",
+                 a.scenario.c_str(), interrupt_signal(),
+                 r.loop.rows.empty() ? 0.0 : r.loop.rows.back().t, opt.out_dir.c_str());
+    return interrupt_exit_status();
   }
   int render_status = 0;
   if (a.render) {
@@ -85,11 +98,14 @@ void register_run(CLI::App& app, int* exit_code) {
   cmd->add_option("--out", args->out, "Run directory (default renders/<scenario name>)");
   add_set_option(cmd, &args->sets);
   cmd->add_flag("--render", args->render,
-                "Also render frames/ and video.mp4 (MuJoCo runs; see `auvdive render`)");
+                "Also render video.mp4 and contact_sheet.png (MuJoCo runs; see `auvdive render`)");
   cmd->add_option("--fps", args->fps, "Frame rate of the trajectory and video (render.fps)")
       ->check(CLI::Range(1.0, 240.0));
   cmd->add_option("--size", args->size, "Frame size WIDTHxHEIGHT (render.width, render.height)");
-  cmd->add_option("--camera", args->camera, "side | chase | below | above (render.camera)");
+  cmd->add_option("--camera", args->camera,
+                  "profile | side | chase | below | above (render.camera)");
+  cmd->add_flag("--frames", args->frames,
+                "With --render, also write frames/frame_NNNNN.png (render.frames)");
   cmd->add_flag("--quiet,-q", args->quiet, "No progress bar and no summary on stdout");
   cmd->callback([args, exit_code] { *exit_code = run_command(*args); });
 }

@@ -1,11 +1,14 @@
 // auvdive sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] [--set k=v]... [--quiet]
-//                          [--only INDEX]
+//                          [--only INDEX] [--render-worst N [--by METRIC]]
 // auvdive merge DIR... --out DIR
 #include <cstdio>
 #include <set>
 #include <thread>
 
 #include "src/app/commands.h"
+#include "src/sim/interrupt.h"
+#include "src/sim/run_directory.h"
+#include "src/app/render_worst.h"
 #include "src/sim/sweep.h"
 
 namespace auvdive::app {
@@ -19,6 +22,8 @@ struct SweepArgs {
   std::vector<std::string> sets;
   bool quiet = false;
   long only = -1;
+  int render_worst = 0;
+  std::string by = "depth_rmse_settled";
 };
 
 // "I/N" with 1 <= I <= N.
@@ -68,6 +73,11 @@ int run_one(const Sweep& sw, const SweepArgs& a) {
   } catch (const std::exception& e) {
     rec = sweep_error_record(sw, run, e.what());
   }
+  if (rec.value("status", "") == kInterruptedStatus) {
+    std::fprintf(stderr, "auvdive sweep: run %ld interrupted by signal %d\n", run.index,
+                 interrupt_signal());
+    return interrupt_exit_status();
+  }
   std::printf("%s\n", rec.dump().c_str());
   if (!a.quiet) {
     std::fprintf(stderr, "run %ld of %s: %s, %s\n  repeat it with: %s\n", run.index,
@@ -79,6 +89,7 @@ int run_one(const Sweep& sw, const SweepArgs& a) {
 }
 
 int sweep_command(const SweepArgs& a) {
+  install_interrupt_handlers();  // SIGINT/SIGTERM: no new runs, running ones abandoned
   const Sweep sw = load_sweep(a.sweep, a.sets);
   if (a.only >= 0) return run_one(sw, a);
 
@@ -86,7 +97,7 @@ int sweep_command(const SweepArgs& a) {
   opt.jobs =
       a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!a.shard.empty()) parse_shard(a.shard, &opt.shard_index, &opt.shard_count);
-  opt.out_dir = a.out.empty() ? "renders/" + sw.name : a.out;
+  opt.out_dir = a.out.empty() ? default_output_directory(a.sweep, sw.name) : a.out;
   opt.quiet = a.quiet;
   const SweepOutcome r = run_sweep(sw, opt);
 
@@ -103,14 +114,26 @@ int sweep_command(const SweepArgs& a) {
     print_rates(s);
     std::printf("  wrote %s\n", opt.out_dir.c_str());
   }
+  if (r.interrupted) {
+    std::fprintf(stderr,
+                 "auvdive sweep: interrupted by signal %d: %ld runs done in this shard, the "
+                 "running ones abandoned; %s is consistent: run the same command to resume\n",
+                 interrupt_signal(), r.resumed + r.executed, opt.out_dir.c_str());
+    return interrupt_exit_status();
+  }
   if (r.errors > 0) {
     std::fprintf(
         stderr,
-        "auvdive sweep: %ld runs could not be run (status \"error: ...\" in %s/runs.jsonl)\n",
+        "auvdive sweep: %ld runs could not be run (status \"error: ...\" in %s/runs.jsonl; "
+        "they are run again when the sweep is resumed)\n",
         r.errors, opt.out_dir.c_str());
     return 1;
   }
-  return 0;
+  if (a.render_worst > 0) {
+    const int worst = render_worst_runs(sw, opt.out_dir, a.render_worst, a.by, a.quiet);
+    if (worst != 0) return worst;
+  }
+  return r.figure_error.empty() ? 0 : 1;
 }
 
 void register_sweep(CLI::App& app, int* exit_code) {
@@ -132,6 +155,13 @@ void register_sweep(CLI::App& app, int* exit_code) {
   cmd->add_option("--only", args->only,
                   "Run one index alone: its record on stdout, a run directory with --out")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--render-worst", args->render_worst,
+                  "Then re-run the N worst runs with rendering into OUT/worst/<index>/ (also on "
+                  "a finished directory)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--by", args->by,
+                  "The summary metric of --render-worst, largest worst (default "
+                  "depth_rmse_settled)");
   cmd->callback([args, exit_code] { *exit_code = sweep_command(*args); });
 }
 
@@ -197,7 +227,7 @@ int merge_command(const MergeArgs& a) {
                  "...\" in %s/runs.jsonl)\n",
                  r.error_runs.size(), total, index_ranges(r.error_runs).c_str(), a.out.c_str());
   }
-  return r.missing.empty() && r.error_runs.empty() ? 0 : 1;
+  return r.missing.empty() && r.error_runs.empty() && r.figure_error.empty() ? 0 : 1;
 }
 
 void register_merge(CLI::App& app, int* exit_code) {

@@ -216,7 +216,8 @@ const std::vector<Field>& schema() {
       integer("render.width", AUVDIVE_REF(render.width), 16, 7680),
       integer("render.height", AUVDIVE_REF(render.height), 16, 4320),
       choice<RenderCamera>("render.camera", AUVDIVE_REF(render.camera),
-                           {"side", "chase", "below", "above"}),
+                           {"profile", "side", "chase", "below", "above"}),
+      flag("render.frames", AUVDIVE_REF(render.frames)),
   };
   return fields;
 }

@@ -37,7 +37,7 @@ enum class ControllerType { kPid, kPcNmol, kNpc };
 // The predictive controllers' and observers' model: the paper's, or the
 // paper's with g switched off (linear).
 enum class PredictionModel { kPaper, kLinear };
-enum class RenderCamera { kSide, kChase, kBelow, kAbove };
+enum class RenderCamera { kProfile, kSide, kChase, kBelow, kAbove };
 
 // Each group holds the configuration structs of the components it sets,
 // so that a default is written once, where the component is defined. The
@@ -128,7 +128,8 @@ struct ScenarioRender {
   int fps = 30;
   int width = 1280;
   int height = 720;
-  RenderCamera camera = RenderCamera::kSide;
+  RenderCamera camera = RenderCamera::kProfile;
+  bool frames = false;  // also write frames/frame_NNNNN.png (the video is always made)
 };
 
 struct Scenario {
