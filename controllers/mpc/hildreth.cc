@@ -14,6 +14,9 @@ HildrethSolver::HildrethSolver(const HildrethSettings& settings) : settings_(set
   if (!(settings_.tolerance > 0.0)) {
     throw std::invalid_argument("hildreth: tolerance must be positive");
   }
+  if (!(settings_.relaxation > 0.0 && settings_.relaxation < 2.0)) {
+    throw std::invalid_argument("hildreth: relaxation must be in (0, 2)");
+  }
 }
 
 void HildrethSolver::reserve(int n, int m) {
@@ -84,7 +87,7 @@ void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
   forward(xt_);
   if (!xt_.allFinite()) throw std::invalid_argument("hildreth: F is not finite");
   lambda_.head(m).setZero();
-  if (p.dual_start != nullptr && p.dual_start->size() == m && p.dual_start->allFinite()) {
+  if (p.dual_start != nullptr && p.dual_start->size() >= m && p.dual_start->head(m).allFinite()) {
     for (int i = 0; i < m; ++i) {
       const double start = std::min((*p.dual_start)[i], cap_[i]);
       if (start > 0.0 && norm2_[i] > 0.0) {
@@ -95,6 +98,7 @@ void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
   }
 
   // Sweeps: full ones, then over the working set until it settles.
+  const double omega = settings_.relaxation;
   bool converged = false;
   bool full_sweep = true;
   int iterations = 0;
@@ -107,7 +111,7 @@ void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
       if (norm2_[i] == 0.0) continue;
       const double* w = &W_(0, i);
       const double slack = p.gamma[i] - dot_n(w, xt_.data(), n);
-      const double updated = std::clamp(lambda_[i] - slack / norm2_[i], 0.0, cap_[i]);
+      const double updated = std::clamp(lambda_[i] - omega * slack / norm2_[i], 0.0, cap_[i]);
       const double change = updated - lambda_[i];
       if (change != 0.0) {
         double* xt = xt_.data();

@@ -41,8 +41,8 @@
 // step), max_time caps the wall time of one SLSQP call (maxtime, 0: none).
 // Each of the two programs gets the full budget; the soft one runs only
 // when the hard one fails. A time limit makes results depend on the
-// machine; the default is meant to be loose enough that the evaluation cap
-// binds first in normal runs, so logs stay reproducible.
+// machine's load, so the default is none: the evaluation cap bounds each
+// solve and logs are reproducible.
 //
 // Status (ControlOutput): kOptimal (SLSQP converged, every bound holds to
 // tolerance), kSoft (output bounds relaxed; max_violation in m or rad),
@@ -80,7 +80,7 @@ struct NpcConfig {
   double period = 0.1;  // Ts [s]
 
   int max_iterations = 50;  // NLopt maxeval per program
-  double max_time = 0.05;   // NLopt maxtime per program [s]; 0: no limit
+  double max_time = 0.0;    // NLopt maxtime per program [s]; 0: no limit
   // Relative tolerance on the cost (NLopt ftol_rel), and the absolute
   // tolerance (m, rad) within which a bound counts as met.
   double tolerance = 1e-6;

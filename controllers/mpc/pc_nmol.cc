@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "controllers/mpc/active_set.h"
+
 namespace auvdive {
 namespace {
 
@@ -15,6 +17,26 @@ constexpr double kRowTolerance = 1e-9;
 // An output violation above this (m or rad) after an optimal QP means the
 // output bounds were relaxed: the step is `soft`.
 constexpr double kSoftThreshold = 1e-6;
+
+// The step status of a QP result whose plan meets every hard row, and the
+// violation it reports.
+SolveStatus qp_step_status(QpStatus status, double input_violation, double output_violation,
+                           double* max_violation) {
+  *max_violation = std::max(input_violation, output_violation);
+  switch (status) {
+    case QpStatus::kOptimal:
+      if (output_violation > kSoftThreshold) {
+        *max_violation = output_violation;
+        return SolveStatus::kSoft;
+      }
+      return SolveStatus::kOptimal;
+    case QpStatus::kApproximate:
+      return SolveStatus::kApproximate;
+    case QpStatus::kInfeasible:
+      return SolveStatus::kInfeasible;
+  }
+  return SolveStatus::kApproximate;
+}
 
 }  // namespace
 
@@ -34,13 +56,18 @@ PcNmolController::PcNmolController(PcNmolConfig config)
   HildrethSettings hildreth;
   hildreth.max_iterations = cfg_.hildreth_max_iterations;
   hildreth.tolerance = cfg_.hildreth_tolerance;
+  hildreth.relaxation = cfg_.hildreth_relaxation;
   if (hildreth.max_iterations < 1) {
     throw std::invalid_argument("pc-nmol: hildreth_max_iterations must be at least 1");
   }
   if (!(hildreth.tolerance > 0.0) || !std::isfinite(hildreth.tolerance)) {
     throw std::invalid_argument("pc-nmol: hildreth_tolerance must be positive");
   }
+  if (!(hildreth.relaxation > 0.0 && hildreth.relaxation < 2.0)) {
+    throw std::invalid_argument("pc-nmol: hildreth_relaxation must be in (0, 2)");
+  }
   solver_ = make_qp_solver(cfg_.qp_solver, hildreth);
+  if (cfg_.qp_solver == QpBackend::kHildreth) exact_ = std::make_unique<ActiveSetSolver>();
 
   // Size every buffer once.
   const int Np = spec_.horizon, Nu = spec_.control_horizon;
@@ -64,6 +91,13 @@ PcNmolController::PcNmolController(PcNmolConfig config)
   plan_.setZero(num_moves_);
   qp_result_.x.setZero(num_moves_);
   qp_result_.multipliers.setZero(max_rows);
+  exact_result_.x.setZero(num_moves_);
+  exact_result_.multipliers.setZero(max_rows);
+  row_output_.setZero(4 * Np);
+  row_side_.setZero(4 * Np);
+  input_multipliers_.setZero(num_input_rows_);
+  output_multipliers_.setZero(2, 2 * Np);
+  dual_start_.setZero(max_rows);
 
   // The part that never changes: the deflection and rate rows.
   input_constraint_matrix(spec_, M_.topRows(num_input_rows_));
@@ -73,7 +107,6 @@ PcNmolController::PcNmolController(PcNmolConfig config)
 void PcNmolController::reset() {
   have_previous_ = false;
   qp_solved_previous_ = false;
-  previous_rows_ = 0;
   plan_valid_ = false;
   qp_solved_ = false;
   plan_.setZero();
@@ -116,6 +149,8 @@ void PcNmolController::build_output_rows() {
       const double sign = zero ? 0.0 : (side == 0 ? 1.0 : -1.0);
       for (int j = 0; j < nm; ++j) M_(r, j) = sign * Theta(k, j);
       gamma_[r] = bound;
+      row_output_[r - num_input_rows_] = k;
+      row_side_[r - num_input_rows_] = side;
       ++r;
     }
   }
@@ -123,9 +158,17 @@ void PcNmolController::build_output_rows() {
   const int count = outputs - first;
   M_.block(r, 0, count, nm) = Theta.bottomRows(count);
   gamma_.segment(r, count) = y_max_.tail(count) - free_.tail(count);
+  for (int c = 0; c < count; ++c) {
+    row_output_[r + c - num_input_rows_] = first + c;
+    row_side_[r + c - num_input_rows_] = 0;
+  }
   r += count;
   M_.block(r, 0, count, nm) = -Theta.bottomRows(count);
   gamma_.segment(r, count) = free_.tail(count) - y_min_.tail(count);
+  for (int c = 0; c < count; ++c) {
+    row_output_[r + c - num_input_rows_] = first + c;
+    row_side_[r + c - num_input_rows_] = 1;
+  }
   r += count;
   rows_ = r;
 }
@@ -139,6 +182,28 @@ void PcNmolController::plan_violations(const Eigen::Ref<const Eigen::VectorXd>& 
       rows_ > num_input_rows_
           ? std::max(0.0, row_values_.segment(num_input_rows_, rows_ - num_input_rows_).maxCoeff())
           : 0.0;
+}
+
+void PcNmolController::shifted_dual_start() {
+  const int Nu = spec_.control_horizon, outputs = spec_.num_outputs();
+  for (int i = 0; i < Nu; ++i) {
+    const int from = std::min(i + 1, Nu - 1);
+    dual_start_.segment<8>(8 * i) = input_multipliers_.segment<8>(8 * from);
+  }
+  for (int r = num_input_rows_; r < rows_; ++r) {
+    const int k = row_output_[r - num_input_rows_];
+    const int from = k + 2 < outputs ? k + 2 : k;  // y(k+2) of the old plan is y(k+1) now
+    dual_start_[r] = output_multipliers_(row_side_[r - num_input_rows_], from);
+  }
+}
+
+void PcNmolController::remember_multipliers(const Eigen::VectorXd& multipliers) {
+  input_multipliers_ = multipliers.head(num_input_rows_);
+  output_multipliers_.setZero();
+  for (int r = num_input_rows_; r < rows_; ++r) {
+    output_multipliers_(row_side_[r - num_input_rows_], row_output_[r - num_input_rows_]) =
+        multipliers[r];
+  }
 }
 
 ControlOutput PcNmolController::fallback(const ControlInput& in) {
@@ -163,7 +228,6 @@ ControlOutput PcNmolController::step(const ControlInput& in) {
   // The previous sample's multipliers serve as a warm start only if that
   // sample solved a QP (and, checked below, had the same rows).
   const bool previous_qp = qp_solved_previous_;
-  const int previous_rows = previous_rows_;
   qp_solved_previous_ = false;
   const DiveModel& model = cfg_.model;
   const Vector2& u_prev = in.u_prev;
@@ -237,10 +301,10 @@ ControlOutput PcNmolController::step(const ControlInput& in) {
     out.status = SolveStatus::kUnconstrained;
   } else {
     // 6. One QP with soft output rows, warm-started (Hildreth) from the
-    //    previous sample's multipliers when that sample had the same rows.
+    //    previous sample's multipliers shifted one step along the horizon.
     QpProblem qp = last_qp();
-    if (cfg_.hildreth_warm_start && previous_qp && previous_rows == rows_) {
-      dual_start_ = qp_result_.multipliers;
+    if (cfg_.hildreth_warm_start && previous_qp) {
+      shifted_dual_start();
       qp.dual_start = &dual_start_;
     }
     solver_->solve(qp, &qp_result_);
@@ -248,29 +312,27 @@ ControlOutput PcNmolController::step(const ControlInput& in) {
     plan_ = qp_result_.x;
     out.iterations = qp_result_.iterations;
     plan_violations(plan_, &input_violation, &output_violation);
-    switch (qp_result_.status) {
-      case QpStatus::kOptimal:
-        if (output_violation > kSoftThreshold) {
-          out.status = SolveStatus::kSoft;
-          out.max_violation = output_violation;
-        } else {
-          out.status = SolveStatus::kOptimal;
-          out.max_violation = std::max(input_violation, output_violation);
-        }
-        break;
-      case QpStatus::kApproximate:
-        out.status = SolveStatus::kApproximate;
-        out.max_violation = std::max(input_violation, output_violation);
-        break;
-      case QpStatus::kInfeasible:
-        out.status = SolveStatus::kInfeasible;
-        out.max_violation = std::max(input_violation, output_violation);
-        break;
+    bool breaks_hard_row = false;
+    for (int row = 0; row < num_input_rows_ && !breaks_hard_row; ++row) {
+      breaks_hard_row = row_values_[row] > kRowTolerance * (1.0 + std::abs(gamma_[row]));
+    }
+    if (exact_ != nullptr && (breaks_hard_row || qp_result_.status != QpStatus::kOptimal)) {
+      // Hildreth stopped at its cap (or its plan breaks a deflection or
+      // rate row): its plan is not applied, the exact one is.
+      exact_->solve(qp, &exact_result_);
+      plan_ = exact_result_.x;
+      plan_violations(plan_, &input_violation, &output_violation);
+      out.status = SolveStatus::kFallback;
+      out.max_violation = std::max(input_violation, output_violation);
+      remember_multipliers(exact_result_.multipliers);
+    } else {
+      remember_multipliers(qp_result_.multipliers);
+      out.status =
+          qp_step_status(qp_result_.status, input_violation, output_violation, &out.max_violation);
     }
   }
   plan_valid_ = true;
   qp_solved_previous_ = qp_solved_;
-  previous_rows_ = rows_;
 
   // 7. Apply the first move, inside the deflection and rate limits.
   out.u = safe_input(spec_, u_prev, u_prev + plan_.head<2>());

@@ -34,12 +34,25 @@
 //
 // Status of a step (ControlOutput): kUnconstrained (no QP), kOptimal (QP,
 // every bound met), kSoft (QP, output bounds relaxed; max_violation is the
-// largest output violation of the plan, in m or rad), kApproximate
-// (Hildreth hit its cap; max_violation is the largest violation of any
-// bound by the plan),
-// kInfeasible (the deflection and rate bounds contradict each other: a
-// rate-limited move toward the limits is applied), kFallback (non-finite
-// estimate, input or reference: the previous plan's next move is applied).
+// largest output violation of the plan, in m or rad), kApproximate (the
+// QP backend hit its cap; max_violation is the largest violation of any
+// bound by the plan), kInfeasible (the deflection and rate bounds
+// contradict each other: a rate-limited move toward the limits is
+// applied), kFallback (non-finite estimate, input or reference: the
+// previous plan's next move is applied; or Hildreth stopped at its cap or
+// returned a plan that breaks a deflection or rate row by more than the
+// active-set tolerance: that plan is discarded and the exact active-set
+// backend's plan of the same QP is applied instead). Hildreth's plans at
+// the cap are replaced even when they meet the hard rows: on the paper
+// scenario, applying those (plain steps, shifted warm start) gave 528
+// output-bound violations and a depth RMSE after settling of 1.5 m,
+// against none and 1e-4 m with the exact plans.
+//
+// Hildreth's warm start: the previous sample's multipliers, each moved one
+// step along the horizon (the multiplier of move i+1's rows starts move i's,
+// that of output step j+1's rows output step j's; the last move and the
+// last output step keep their own), since the plan of sample k+1 continues
+// the plan of sample k one step later.
 // The applied input is always inside the deflection limits and one move of
 // u(k-1) away (clamped, a no-op for exact solutions).
 #pragma once
@@ -65,8 +78,9 @@ struct PcNmolConfig {
   Linearization linearization = Linearization::kPaper;
   int hildreth_max_iterations = 200;
   double hildreth_tolerance = 1e-8;
+  double hildreth_relaxation = 1.0;  // SOR omega in (0, 2); 1 is the paper's step
   // Start Hildreth from the previous sample's multipliers (when that sample
-  // solved a QP with the same rows) instead of from zero.
+  // solved a QP), shifted one step along the horizon, instead of from zero.
   bool hildreth_warm_start = true;
   double soft_penalty = 1e4;  // exact L1 penalty per m or rad of output violation
   ActuatorLimits actuator;
@@ -119,12 +133,18 @@ class PcNmolController final : public Controller {
   void plan_violations(const Eigen::Ref<const Eigen::VectorXd>& dU, double* input_violation,
                        double* output_violation);
   ControlOutput fallback(const ControlInput& in);
+  // The warm start of this step's QP from the remembered multipliers
+  // (shifted one step, see above) into dual_start_.
+  void shifted_dual_start();
+  // Remembers the multipliers of this step's QP by row meaning.
+  void remember_multipliers(const Eigen::VectorXd& multipliers);
 
   PcNmolConfig cfg_;
   HorizonSpec spec_;
   std::unique_ptr<QpSolver> solver_;
-  int num_moves_ = 0;       // 2 Nu
-  int num_input_rows_ = 0;  // 8 Nu
+  std::unique_ptr<QpSolver> exact_;  // active-set, when solver_ is Hildreth
+  int num_moves_ = 0;                // 2 Nu
+  int num_input_rows_ = 0;           // 8 Nu
 
   // Per-step buffers, sized once in the constructor.
   CondensedPrediction pred_;
@@ -139,12 +159,19 @@ class PcNmolController final : public Controller {
   Eigen::VectorXd row_norm2_;   // squared row norms of Theta
   Eigen::VectorXd plan_;        // dU of the last step
   QpResult qp_result_;
+  QpResult exact_result_;
+  // Per output row of the QP (index r - num_input_rows_): which stacked
+  // output (0 .. 2 Np - 1) and side (0: upper bound, 1: lower) it bounds.
+  Eigen::VectorXi row_output_, row_side_;
+  // The previous QP's multipliers by meaning: 8 Nu input rows, and
+  // 2 x 2 Np output rows (upper, lower; zero where no row was built).
+  Eigen::VectorXd input_multipliers_;
+  Eigen::MatrixXd output_multipliers_;
   int rows_ = 0;  // rows of the last QP
   bool qp_solved_ = false;
   bool plan_valid_ = false;
   bool have_previous_ = false;
   bool qp_solved_previous_ = false;
-  int previous_rows_ = 0;
   Eigen::VectorXd dual_start_;
   Vector4 x_previous_ = Vector4::Zero();
 };

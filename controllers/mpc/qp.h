@@ -40,8 +40,10 @@ struct QpProblem {
   int soft_begin = 0;                       // first soft row
   int soft_end = 0;           // one past the last soft row (empty range: all rows hard)
   double soft_penalty = 0.0;  // rho > 0 when there are soft rows
-  // Optional initial multipliers (size m), e.g. the previous sample's.
-  // Dual coordinate methods start from them; the active-set method ignores them.
+  // Optional initial multipliers (size m, or more: the first m are used, so
+  // that a caller can keep them in a buffer sized for its largest problem),
+  // e.g. the previous sample's. Dual coordinate methods start from them;
+  // the active-set method ignores them.
   const Eigen::VectorXd* dual_start = nullptr;
 };
 
@@ -84,6 +86,9 @@ const char* qp_backend_name(QpBackend backend);
 struct HildrethSettings {
   int max_iterations = 200;  // sweeps (full or over the working set)
   double tolerance = 1e-8;   // largest move of a sweep, relative to the solution's size
+  // Over-relaxation omega in (0, 2) of each coordinate step (projected SOR;
+  // 1 is the paper's plain Hildreth / projected Gauss-Seidel step).
+  double relaxation = 1.0;
 };
 struct ActiveSetSettings {
   int max_iterations = 1000;            // additions plus removals of constraints

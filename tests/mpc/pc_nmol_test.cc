@@ -42,7 +42,8 @@ TEST_P(PaperClosedLoop, HoldsEveryConstraintAndSettlesBy40Seconds) {
         EXPECT_LE(std::abs(out.u[kBow]), 30 * kDeg + 1e-12);
         EXPECT_LE(std::abs(out.u[kStern]), 25 * kDeg + 1e-12);
         EXPECT_LE((out.u - u_prev).cwiseAbs().maxCoeff(), du + 1e-12);
-        EXPECT_NE(out.status, SolveStatus::kFallback);
+        // Hildreth at its cap falls back to the exact plan (pc_nmol.h).
+        if (backend == QpBackend::kActiveSet) EXPECT_NE(out.status, SolveStatus::kFallback);
         EXPECT_NE(out.status, SolveStatus::kInfeasible);
         EXPECT_NE(out.status, SolveStatus::kSoft);  // never needed here
         if (c.last_step_solved_qp()) {
@@ -52,7 +53,9 @@ TEST_P(PaperClosedLoop, HoldsEveryConstraintAndSettlesBy40Seconds) {
           EXPECT_EQ(out.status, SolveStatus::kUnconstrained);
           EXPECT_EQ(out.iterations, 0);
         }
-        if (out.status == SolveStatus::kApproximate) ++approximate;
+        if (out.status == SolveStatus::kApproximate || out.status == SolveStatus::kFallback) {
+          ++approximate;
+        }
       });
   ASSERT_EQ(samples.size(), 601u);
   double settled_error = 0.0, max_pitch = 0.0, max_depth = 0.0;
@@ -303,7 +306,8 @@ TEST(PcNmol, PitchBeyondItsLimitMakesTheHardProblemInfeasibleAndTheStepSoft) {
     HildrethSolver().solve(hard, &r);
     EXPECT_EQ(r.status, QpStatus::kInfeasible);
     // The step itself: output bounds relaxed, at least by the 1 deg nothing can change.
-    EXPECT_TRUE(out.status == SolveStatus::kSoft || out.status == SolveStatus::kApproximate)
+    // (Hildreth at its cap: the exact plan, status fallback.)
+    EXPECT_TRUE(out.status == SolveStatus::kSoft || out.status == SolveStatus::kFallback)
         << solve_status_name(out.status);
     if (backend == QpBackend::kActiveSet) {
       EXPECT_EQ(out.status, SolveStatus::kSoft);
@@ -337,7 +341,7 @@ TEST(PcNmol, WavePushMakesTheHardQpInfeasibleAndTheControllerStillActs) {
           EXPECT_LE(std::abs(out.u[kStern]), 25 * kDeg + 1e-12);
           EXPECT_LE((out.u - u_prev).cwiseAbs().maxCoeff(), du + 1e-12);
           EXPECT_TRUE(std::isfinite(out.max_violation));
-          EXPECT_NE(out.status, SolveStatus::kFallback);
+          if (backend == QpBackend::kActiveSet) EXPECT_NE(out.status, SolveStatus::kFallback);
           EXPECT_NE(out.status, SolveStatus::kInfeasible);
           if (out.status == SolveStatus::kSoft) {
             ++soft;
