@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "src/physics/mujoco_warnings.h"
 #include "src/plant/paper_plant.h"
 
 namespace auvdive::physics {
@@ -24,6 +25,7 @@ ModelPtr load_mjcf(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
     throw std::invalid_argument(path + ": no such MJCF file");
   }
+  install_mujoco_warning_handler();  // before any load: no MUJOCO_LOG.TXT
   char error[1024] = "";
   mjModel* m = nullptr;
   {
@@ -56,7 +58,6 @@ void write_pose(const VehicleParams& p, const SnamePose& pose, mjData* d) {
 
 MujocoPlant::MujocoPlant(const MujocoPlantConfig& config)
     : config_(config), model_(load_mjcf(config.model_path)), speed_(config.speed) {
-  install_quiet_mujoco_warnings();
   mjModel* m = model_.get();
   VehicleParams params = load_vehicle_params(m, config.model_path);
   apply_perturbation(config.perturb, m, &params);
@@ -156,8 +157,11 @@ bool MujocoPlant::step(const Vector2& u_cmd) {
   thrust_ = std::clamp(unclamped, -p.thrust_max, p.thrust_max);
   if (thrust_ == unclamped) thrust_integral_ += error * dt;
   d->ctrl[p.thruster] = thrust_;
+  // The time this step reaches, read now: on a bad qacc MuJoCo resets the
+  // data (time included) inside mj_step.
+  const double t_after = d->time + dt;
   mj_step(m, d);
-  check_health();
+  check_health(t_after);
   if (!failure_.empty()) return false;
   if (step_callback_) step_callback_(m, d);
   return true;
@@ -172,7 +176,7 @@ bool MujocoPlant::advance(const Vector2& u_cmd, double period) {
   return true;
 }
 
-void MujocoPlant::check_health() {
+void MujocoPlant::check_health(double t_after) {
   const mjData* d = data_.get();
   const mjModel* m = model_.get();
   std::ostringstream os;
@@ -181,7 +185,7 @@ void MujocoPlant::check_health() {
   const int codes[] = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC};
   for (int i = 0; i < 3; ++i) {
     if (d->warning[codes[i]].number > 0) {
-      os << "MuJoCo reported a bad " << what[i] << " (NaN, Inf or huge value) near t = " << d->time
+      os << "MuJoCo reported a bad " << what[i] << " (NaN, Inf or huge value) near t = " << t_after
          << " s: the physics blew up";
       const std::string text = take_mujoco_warning();
       if (!text.empty()) os << " (" << text << ")";

@@ -92,7 +92,9 @@ class MujocoPlant final : public Plant {
   bool step(const Vector2& u_cmd);
 
  private:
-  void check_health();
+  // Sets failure_ if the step that reached t_after (read before mj_step,
+  // which resets the data on a bad qacc) left the state unusable.
+  void check_health(double t_after);
   double trim_thrust(const SnamePose& pose) const;
 
   MujocoPlantConfig config_;

@@ -45,12 +45,6 @@ void install_dispatcher() {
   });
 }
 
-thread_local std::string last_warning;
-
-void quiet_warning(const char* msg) {
-  last_warning = msg ? msg : "";
-}
-
 }  // namespace
 
 PassiveRegistration::PassiveRegistration(const mjModel* m, Hydrodynamics* hydro) : model_(m) {
@@ -70,18 +64,6 @@ int registered_passive_models() {
   Registry& r = registry();
   std::shared_lock lock(r.mutex);
   return static_cast<int>(r.by_model.size());
-}
-
-void install_quiet_mujoco_warnings() {
-  static std::once_flag once;
-  std::call_once(once, [] { mju_user_warning = quiet_warning; });
-}
-
-const char* take_mujoco_warning() {
-  thread_local std::string taken;
-  taken.swap(last_warning);
-  last_warning.clear();
-  return taken.c_str();
 }
 
 }  // namespace auvdive::physics

@@ -31,10 +31,4 @@ class PassiveRegistration {
 // The number of models registered now (for tests).
 int registered_passive_models();
 
-// MuJoCo prints warnings (bad qacc, ...) through mju_user_warning; after
-// this call they go to a per-thread buffer instead of stdout.
-void install_quiet_mujoco_warnings();
-// The last MuJoCo warning text on this thread since the last take ("" if none).
-const char* take_mujoco_warning();
-
 }  // namespace auvdive::physics
