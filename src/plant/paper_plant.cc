@@ -1,6 +1,7 @@
 #include "src/plant/paper_plant.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace auvdive {
@@ -38,6 +39,7 @@ void PaperModelPlant::reset(const Vector4& x0) {
 }
 
 bool PaperModelPlant::advance(const Vector2& u_cmd, double period) {
+  if (!failure_.empty()) return false;  // stopped until reset, as the MuJoCo plant
   // The Euler model has one step per Ts; a control period must match it.
   fins_ = slew_and_saturate(fins_, u_cmd, cfg_.limits, period);
   const DiveModel& m = cfg_.model;
@@ -46,6 +48,18 @@ bool PaperModelPlant::advance(const Vector2& u_cmd, double period) {
   if (!x_.allFinite()) {
     std::ostringstream os;
     os << "paper plant state is not finite at t = " << t_ << " s";
+    failure_ = os.str();
+    return false;
+  }
+  if (std::abs(x_[kPitch]) > cfg_.max_abs_pitch || std::abs(x_[kDepth]) > cfg_.max_abs_depth) {
+    std::ostringstream os;
+    os << "paper plant state left its physical meaning at t = " << t_ << " s: ";
+    if (std::abs(x_[kPitch]) > cfg_.max_abs_pitch) {
+      os << "pitch " << x_[kPitch] * 180.0 / M_PI << " deg is past +-"
+         << cfg_.max_abs_pitch * 180.0 / M_PI << " deg";
+    } else {
+      os << "depth " << x_[kDepth] << " m is beyond +-" << cfg_.max_abs_depth << " m";
+    }
     failure_ = os.str();
     return false;
   }

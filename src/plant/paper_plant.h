@@ -31,6 +31,12 @@ struct PaperPlantConfig {
   double load_scale = 1.0;        // multiplies the wave load before mapping
   double heave_mass = 5400.0;     // effective heave mass incl. added mass [kg]
   double pitch_inertia = 8900.0;  // effective pitch inertia incl. added [kg m^2]
+  // Where the state leaves any physical meaning for this model (advance()
+  // then fails, as the MuJoCo plant does on a blow-up): pitch past the
+  // vertical, or a depth (either sign) beyond max_abs_depth, about two
+  // hundred times the paper's 5 m band.
+  double max_abs_pitch = M_PI / 2;  // [rad]
+  double max_abs_depth = 1000.0;    // [m]
 };
 
 class PaperModelPlant final : public Plant {
