@@ -16,10 +16,10 @@
 #
 # Calm water: add --set waves.spectrum=none to both runs.
 #
-# NPC's limits: at most 50 cost evaluations per SLSQP program; max_time is
-# a safety net only (a time limit makes a run depend on the machine), set
-# well above what a step takes, so that the evaluation cap is the limit
-# that binds and log.csv is the same on every machine.
+# NPC's limits: at most 50 cost evaluations per SLSQP program and no
+# wall-clock limit (max_time: 0), so that the evaluation cap is the limit
+# that binds and log.csv is the same on every machine (a non-zero max_time
+# marks the run not reproducible).
 name: paper_npc_vs_pcnmol
 duration: 100
 seed: 1
@@ -40,7 +40,7 @@ controller:
   linearization: paper   # PC-NMOL only
   npc:
     max_iterations: 50
-    max_time: 0.5
+    max_time: 0
     tolerance: 1.0e-6
     force_failure: false
 observer:

@@ -16,6 +16,12 @@ struct ObserverConfig {
   Vector4 initial_estimate = Vector4::Zero();
 };
 
+// The largest Lipschitz constant for which both LMI designs (ROSO and FOSO)
+// are feasible with the paper's model, found by bisection with
+// `auvdive design-observer --set observer.lipschitz=...` (ROSO 0.10203,
+// FOSO 0.10192; tests/observer check both sides).
+constexpr double kLargestFeasibleLipschitz = 0.1019;
+
 // The observer the config names. Throws std::invalid_argument on an
 // unknown type or gain, std::runtime_error if an LMI design is infeasible
 // (the message says why).

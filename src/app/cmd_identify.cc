@@ -54,6 +54,13 @@ void print_matrix(const char* title, const Eigen::MatrixXd& m, const char* fmt) 
 }
 
 int identify_command(const IdentifyArgs& a) {
+  // CLI11's range check lets NaN through (every comparison with it is false).
+  if (!std::isfinite(a.speed) || !std::isfinite(a.depth)) {
+    std::fprintf(stderr, "auvdive identify: --%s %g: expected a finite number\n",
+                 std::isfinite(a.speed) ? "depth" : "speed",
+                 std::isfinite(a.speed) ? a.depth : a.speed);
+    return 2;
+  }
   physics::IdentifyOptions opt;
   opt.model_path = a.model;
   opt.speed = a.speed;

@@ -10,14 +10,14 @@
 
 namespace auvdive::app {
 
-// "1280x720" into width and height; false on anything else.
+// "1280x720" into width and height; false on anything else (a zero side too).
 bool parse_size(const std::string& text, int* width, int* height) {
   static const std::regex kSize("([0-9]{1,5})[xX]([0-9]{1,5})");
   std::smatch m;
   if (!std::regex_match(text, m, kSize)) return false;
   *width = std::stoi(m[1]);
   *height = std::stoi(m[2]);
-  return true;
+  return *width >= 1 && *height >= 1;  // 0 would silently mean the scenario's size
 }
 
 namespace {
@@ -37,7 +37,9 @@ int render_command(const RenderArgs& a) {
   render::RenderOptions opt;
   opt.fps = a.fps;
   if (!a.size.empty() && !parse_size(a.size, &opt.width, &opt.height)) {
-    std::fprintf(stderr, "auvdive render: --size %s: expected WIDTHxHEIGHT, e.g. 1280x720\n",
+    std::fprintf(stderr,
+                 "auvdive render: --size %s: expected WIDTHxHEIGHT with both at least 1 pixel, "
+                 "e.g. 1280x720\n",
                  a.size.c_str());
     return 2;
   }

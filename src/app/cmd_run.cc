@@ -32,7 +32,8 @@ int run_command(const RunArgs& a) {
   if (!a.size.empty()) {
     int w = 0, h = 0;
     if (!parse_size(a.size, &w, &h)) {
-      throw ScenarioError("--size " + a.size + ": expected WIDTHxHEIGHT, e.g. 1280x720");
+      throw ScenarioError("--size " + a.size +
+                          ": expected WIDTHxHEIGHT with both at least 1 pixel, e.g. 1280x720");
     }
     overrides.push_back({"render.width", std::to_string(w)});
     overrides.push_back({"render.height", std::to_string(h)});
@@ -47,6 +48,13 @@ int run_command(const RunArgs& a) {
   opt.out_dir = a.out.empty() ? "renders/" + s.name : a.out;
   opt.quiet = a.quiet;
   opt.progress_label = s.name;
+  if (wall_clock_limit(s) > 0.0) {
+    std::fprintf(stderr,
+                 "auvdive run: note: controller.npc.max_time = %g s limits each solve by wall "
+                 "time: log.csv depends on the machine's load and this run is marked not "
+                 "reproducible (summary.json \"reproducible\": false); 0 removes the limit\n",
+                 wall_clock_limit(s));
+  }
   const RunOutcome r = execute_run(s, opt);
   if (!a.quiet) {
     const auto& m = r.metrics;

@@ -1,7 +1,10 @@
 // auvdive sweep SWEEP.yaml [--jobs N] [--shard I/N] [--out DIR] [--set k=v]... [--quiet]
 //                          [--only INDEX]
 // auvdive merge DIR... --out DIR
+#include <algorithm>
+#include <charconv>
 #include <cstdio>
+#include <limits>
 #include <thread>
 
 #include "src/app/commands.h"
@@ -22,10 +25,18 @@ struct SweepArgs {
 
 // "I/N" with 1 <= I <= N.
 void parse_shard(const std::string& text, int* index, int* count) {
+  // Whole decimal numbers that fit an int (sscanf's %d overflows silently).
   int i = 0, n = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &tail) != 2 || n < 1 || i < 1 || i > n) {
-    throw ScenarioError("--shard " + text + ": expected I/N with 1 <= I <= N (e.g. 2/8)");
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  const char* slash = std::find(begin, end, '/');
+  const auto a = std::from_chars(begin, slash, i);
+  const auto b = slash == end ? std::from_chars_result{slash, std::errc::invalid_argument}
+                              : std::from_chars(slash + 1, end, n);
+  const bool numbers = a.ec == std::errc() && a.ptr == slash && b.ec == std::errc() && b.ptr == end;
+  if (!numbers || n < 1 || i < 1 || i > n) {
+    throw ScenarioError("--shard " + text + ": expected I/N with 1 <= I <= N <= " +
+                        std::to_string(std::numeric_limits<int>::max()) + " (e.g. 2/8)");
   }
   *index = i;
   *count = n;

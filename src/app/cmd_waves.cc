@@ -12,6 +12,8 @@
 //               fixed point), and the load statistics
 //   figures/wave_loads.png     force and moment over time (paper Fig. 3)
 //   figures/wave_spectrum.png  target spectrum against the realized one
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -50,6 +52,12 @@ json number(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
+// The machine's physical memory [bytes] (a conservative 1 GB if unknown).
+double physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 1e9;
+}
+
 double max_abs(const std::vector<double>& v) {
   double m = 0.0;
   for (double x : v) m = std::max(m, std::abs(x));
@@ -71,6 +79,23 @@ int waves_command(const WavesArgs& a) {
       std::max(s.initial.depth, s.reference.depth.empty() ? 0.0 : s.reference.depth.back().second);
   const double speed = s.vehicle.speed;
   const double period = s.controller.period;
+
+  // What the records below hold in memory: four series at the control
+  // period and the fixed-point record. Refuse what cannot fit (half of the
+  // machine's memory) instead of growing until the system kills us.
+  const double series_rows = std::floor(duration / period + 1e-9) + 1.0;
+  const double record_rows = std::round(std::max(kRecordDuration, duration) / kRecordStep);
+  const double needed = (4.0 * series_rows + record_rows) * sizeof(double);
+  const double budget = 0.5 * physical_memory_bytes();
+  if (!(needed <= budget)) {
+    std::fprintf(stderr,
+                 "auvdive waves: --duration %g s would need %.3g GB of memory (%.3g rows at "
+                 "controller.period = %g s and %.3g at %g s for the spectrum), more than half of "
+                 "this machine's %.3g GB; give a shorter --duration (at most about %.3g s)\n",
+                 duration, needed / 1e9, series_rows, period, record_rows, kRecordStep,
+                 2.0 * budget / 1e9, duration * budget / needed);
+    return 2;
+  }
 
   // The vehicle's record at the control period.
   std::vector<double> t, eta, force, moment;

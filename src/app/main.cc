@@ -2,8 +2,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "src/app/commands.h"
+#include "src/physics/mujoco_warnings.h"
 #include "src/sim/scenario.h"
 
 namespace auvdive::app {
@@ -44,6 +46,9 @@ void add_set_option(CLI::App* cmd, std::vector<std::string>* sets) {
 
 int main(int argc, char** argv) {
   using namespace auvdive;
+  // MuJoCo's warnings go to auvdive's handler before any model is loaded
+  // (MuJoCo's own writes MUJOCO_LOG.TXT into the working directory).
+  physics::install_mujoco_warning_handler();
   CLI::App app{
       "auvdive: depth and pitch control of an autonomous underwater vehicle near the "
       "sea surface (ROSO, PC-NMOL, FOSO, NPC; paper model or MuJoCo physics)"};
@@ -54,6 +59,27 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // No subcommand, or a word that is none: name it and list them.
+    if (app.get_subcommands().empty() &&
+        (e.get_name() == "RequiredError" || e.get_name() == "ExtrasError")) {
+      std::string names;
+      for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+      }
+      std::string given;
+      for (int i = 1; i < argc && given.empty(); ++i) {
+        if (argv[i][0] != '-') given = argv[i];
+      }
+      if (given.empty()) {
+        std::fprintf(stderr, "auvdive: a subcommand is required; expected one of: %s\n",
+                     names.c_str());
+      } else {
+        std::fprintf(stderr, "auvdive: unknown subcommand '%s'; expected one of: %s\n",
+                     given.c_str(), names.c_str());
+      }
+      std::fprintf(stderr, "Run with --help for more information.\n");
+      return 2;
+    }
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   } catch (const ScenarioError& e) {

@@ -27,6 +27,33 @@ struct RunData {
   std::vector<double> solve_us;
 };
 
+// The summary keys compare reads, and what each must hold when present.
+constexpr const char* kTextKeys[] = {"controller", "observer", "status"};
+constexpr const char* kNumberKeys[] = {"depth_iae",     "settling_time", "depth_overshoot",
+                                       "max_abs_pitch", "bow_travel",    "stern_travel",
+                                       "bow_rate_rms",  "stern_rate_rms"};
+
+// Throws std::runtime_error naming the file and key unless the summary is
+// an object whose keys above have the right type (or are absent or null).
+void check_summary_shape(const nlohmann::json& j, const std::string& file) {
+  if (!j.is_object()) {
+    throw std::runtime_error(file + ": expected a JSON object of run metrics, got " +
+                             std::string(j.type_name()));
+  }
+  for (const char* key : kTextKeys) {
+    if (j.contains(key) && !j[key].is_null() && !j[key].is_string()) {
+      throw std::runtime_error(file + ": " + key + ": expected a string, got " +
+                               std::string(j[key].type_name()));
+    }
+  }
+  for (const char* key : kNumberKeys) {
+    if (j.contains(key) && !j[key].is_null() && !j[key].is_number()) {
+      throw std::runtime_error(file + ": " + key + ": expected a number or null, got " +
+                               std::string(j[key].type_name()));
+    }
+  }
+}
+
 RunData load_run(const std::string& dir) {
   RunData r;
   r.dir = dir;
@@ -38,6 +65,7 @@ RunData load_run(const std::string& dir) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(summary.string() + ": " + e.what());
   }
+  check_summary_shape(r.summary, summary.string());
   r.log = read_csv((fs::path(dir) / "log.csv").string());
   const fs::path timing = fs::path(dir) / "timing.csv";
   if (fs::exists(timing)) r.solve_us = read_csv(timing.string()).at("solve_time_us");

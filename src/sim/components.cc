@@ -1,5 +1,6 @@
 #include "src/sim/components.h"
 
+#include <sstream>
 #include <stdexcept>
 
 #include "controllers/baseline/pid.h"
@@ -67,7 +68,16 @@ std::unique_ptr<Observer> make_loop_observer(const Scenario& s, const std::strin
   c.lipschitz = s.observer.lipschitz;
   c.initial_estimate =
       Vector4(s.observer.heave_vel, s.observer.pitch_rate, s.observer.depth, s.observer.pitch);
-  return make_observer(c);
+  try {
+    return make_observer(c);
+  } catch (const std::runtime_error& e) {
+    // An infeasible LMI design is a bad choice of observer.lipschitz.
+    std::ostringstream os;
+    os << s.source << ": observer.lipschitz = " << s.observer.lipschitz << ": " << e.what()
+       << "; with the paper's model the LMI designs are feasible up to observer.lipschitz = "
+       << kLargestFeasibleLipschitz << " (the default is 0.01)";
+    throw ScenarioError(os.str());
+  }
 }
 
 // The settings PC-NMOL and NPC share (the same cost, weights and bounds),
@@ -105,6 +115,7 @@ std::unique_ptr<Controller> make_controller(const Scenario& s) {
     parse_linearization(s.controller.linearization.c_str(), &c.linearization);
     c.hildreth_max_iterations = s.controller.hildreth_max_iterations;
     c.hildreth_tolerance = s.controller.hildreth_tolerance;
+    c.hildreth_relaxation = s.controller.hildreth_relaxation;
     return std::make_unique<PcNmolController>(std::move(c));
   }
   if (s.controller.type == "npc") {

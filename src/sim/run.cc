@@ -37,6 +37,10 @@ std::string log_csv_row(const LogRow& r) {
   return buf;
 }
 
+double wall_clock_limit(const Scenario& s) {
+  return s.controller.type == "npc" ? s.controller.npc.max_time : 0.0;
+}
+
 nlohmann::json make_summary(const Scenario& s, const LoopResult& loop, const Metrics& m) {
   using nlohmann::json;
   // NaN has no JSON form: write null
@@ -86,6 +90,7 @@ nlohmann::json make_summary(const Scenario& s, const LoopResult& loop, const Met
   j["solve_time_us_p99"] = num(m.solve_time_us_p99);
   j["non_optimal_solves"] = m.non_optimal_solves;
   j["qp_status_counts"] = m.status_counts;
+  j["reproducible"] = wall_clock_limit(s) == 0.0;
   j["wave_heave_force_std"] = num(m.wave_heave_force_std);
   j["wave_pitch_moment_std"] = num(m.wave_pitch_moment_std);
   j["wall_time_s"] = loop.wall_time_s;

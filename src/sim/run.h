@@ -39,6 +39,11 @@ struct RunOutcome {
 // outcome (ok = false), with the files written.
 RunOutcome execute_run(const Scenario& s, const RunOptions& opt);
 
+// The wall-clock limit a run's controller solves under (controller.npc.max_time
+// for NPC, else 0). Non-zero makes log.csv depend on the machine's load:
+// summary.json then says "reproducible": false.
+double wall_clock_limit(const Scenario& s);
+
 // The summary.json object of a finished loop.
 nlohmann::json make_summary(const Scenario& s, const LoopResult& loop, const Metrics& m);
 

@@ -87,6 +87,15 @@ const std::vector<Field>& schema() {
       real("plant.timestep", AUVDIVE_REF(plant.timestep), 1e-5, 0.05, "s"),
       choice("plant.integrator", AUVDIVE_REF(plant.integrator), {"euler", "rk4", "implicit"}),
       real("plant.wave_update_period", AUVDIVE_REF(plant.wave_update_period), 0.0, 0.5, "s"),
+      Field{"plant.max_steps",
+            Kind::kInt64,
+            AUVDIVE_REF(plant.max_steps),
+            1,
+            9.0e15,
+            false,
+            {},
+            1.0,
+            ""},
 
       real("vehicle.speed", AUVDIVE_REF(vehicle.speed), 0.0, 10.0, "m/s", true),
       real("vehicle.length", AUVDIVE_REF(vehicle.length), 0.1, 100.0, "m"),
@@ -106,6 +115,8 @@ const std::vector<Field>& schema() {
       integer("controller.hildreth_max_iterations", AUVDIVE_REF(controller.hildreth_max_iterations),
               1, 1000000),
       real("controller.hildreth_tolerance", AUVDIVE_REF(controller.hildreth_tolerance), 0.0, 1.0,
+           "", true),
+      real("controller.hildreth_relaxation", AUVDIVE_REF(controller.hildreth_relaxation), 0.0, 1.99,
            "", true),
       real("controller.soft_penalty", AUVDIVE_REF(controller.soft_penalty), 0.0, 1e12, "", true),
       real("controller.pitch_backoff_deg", AUVDIVE_REF(controller.pitch_backoff), 0.0, 90, "deg"),
@@ -342,17 +353,22 @@ bool is_prefix(const std::string& path) {
   return false;
 }
 
-void walk(const YAML::Node& map, const std::string& prefix, Scenario& s,
-          const std::string& source) {
+// The --set texts by key path: their values are blamed on the option, not
+// on a line of the file.
+using OverrideTexts = std::map<std::string, std::string>;
+
+void walk(const YAML::Node& map, const std::string& prefix, Scenario& s, const std::string& source,
+          const OverrideTexts& overridden) {
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string key = it->first.as<std::string>();
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     if (const Field* f = find_field(path)) {
-      read_field(*f, it->second, s, source);
+      const auto o = overridden.find(path);
+      read_field(*f, it->second, s, o == overridden.end() ? source : o->second);
     } else if (is_prefix(path)) {
       if (!it->second.IsMap())
         fail_expected(source, path, "a mapping of " + keys_under(path + "."), it->second);
-      walk(it->second, path, s, source);
+      walk(it->second, path, s, source, overridden);
     } else {
       std::ostringstream os;
       os << source << ": " << path << ": unknown key";
@@ -365,6 +381,21 @@ void walk(const YAML::Node& map, const std::string& prefix, Scenario& s,
 
 void check(bool ok, const std::string& source, const std::string& msg) {
   if (!ok) throw ScenarioError(source + ": " + msg);
+}
+
+// The number of physics steps against plant.max_steps.
+void check_step_budget(const Scenario& s, const std::string& src) {
+  const bool paper = s.plant.type == "paper";
+  const double step = paper ? s.controller.period : s.plant.timestep;
+  const double steps = std::ceil(s.duration / step - 1e-9);
+  if (steps <= static_cast<double>(s.plant.max_steps)) return;
+  std::ostringstream os;
+  os << "duration = " << fmt(s.duration) << " s at "
+     << (paper ? "controller.period" : "plant.timestep") << " = " << fmt(step) << " s is "
+     << fmt(steps) << " physics steps, more than plant.max_steps = " << s.plant.max_steps
+     << "; shorten duration, lengthen " << (paper ? "controller.period" : "plant.timestep")
+     << " or raise plant.max_steps";
+  throw ScenarioError(src + ": " + os.str());
 }
 
 // Checks that involve more than one key.
@@ -388,6 +419,7 @@ void validate(const Scenario& s, const std::string& src) {
           "plant.timestep must divide controller.period (" + fmt(s.plant.timestep) + " into " +
               fmt(s.controller.period) + ")");
   }
+  check_step_budget(s, src);
   if (s.controller.type != "pid") {
     check(std::abs(s.controller.period - 0.1) < 1e-12, src,
           "controller.period: the predictive controllers use the paper's model at Ts = 0.1 s; "
@@ -396,16 +428,42 @@ void validate(const Scenario& s, const std::string& src) {
   }
 }
 
+// Why a --set path names no key: malformed, a group of keys, or an
+// unknown name (the first one that is not a key or group, with what is
+// valid at its place).
+std::string override_path_error(const std::string& path) {
+  const std::string head = "--set " + path + ": ";
+  if (path.empty() || path.front() == '.' || path.back() == '.' ||
+      path.find("..") != std::string::npos) {
+    return head + "malformed key path (an empty name before, between or after the dots); " +
+           "expected dotted names such as controller.type";
+  }
+  if (is_prefix(path)) {
+    return head + path +
+           " is a group of keys, not a value; set one of its keys: " + keys_under(path + ".");
+  }
+  // The longest leading part that is a group.
+  std::string prefix;
+  size_t begin = 0;
+  while (true) {
+    const size_t dot = path.find('.', begin);
+    const std::string part = path.substr(begin, dot == std::string::npos ? dot : dot - begin);
+    if (dot == std::string::npos || !is_prefix(prefix + part)) {
+      const std::string under =
+          prefix.empty() ? "the top level" : prefix.substr(0, prefix.size() - 1);
+      return head + "unknown key '" + part + "' in " + under +
+             "; expected one of: " + keys_under(prefix);
+    }
+    prefix += part + ".";
+    begin = dot + 1;
+  }
+}
+
 void apply_override(YAML::Node& root, const Override& o, const std::string& source) {
   // The path must name a key of the schema, so a typo is caught here with
   // the same message as in a file.
   const Field* f = find_field(o.path);
-  if (!f) {
-    const auto dot = o.path.rfind('.');
-    const std::string prefix = dot == std::string::npos ? "" : o.path.substr(0, dot + 1);
-    throw ScenarioError("--set " + o.path +
-                        ": unknown key; expected one of: " + keys_under(prefix));
-  }
+  if (!f) throw ScenarioError(override_path_error(o.path));
   const YAML::Node value = parse_override_value(o);
   std::vector<std::string> parts;
   std::stringstream ss(o.path);
@@ -454,12 +512,16 @@ Override parse_override(const std::string& text) {
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source,
                         const std::vector<Override>& overrides) {
   YAML::Node root = parse_yaml_mapping(yaml_text, source, "scenario keys");
-  for (const Override& o : overrides) apply_override(root, o, source);
+  OverrideTexts overridden;
+  for (const Override& o : overrides) {
+    apply_override(root, o, source);
+    overridden[o.path] = "--set " + o.path + "=" + o.value;
+  }
 
   Scenario s;
   s.source = source;
   s.source_dir = std::filesystem::path(source).parent_path().string();
-  walk(root, "", s, source);
+  walk(root, "", s, source, overridden);
   validate(s, source);
   return s;
 }

@@ -28,6 +28,11 @@ struct ScenarioPlant {
   double timestep = 0.001;                       // MuJoCo step [s]
   std::string integrator = "euler";              // euler | rk4 | implicit
   double wave_update_period = 0.02;              // wave kinematics refresh [s]
+  // Most physics steps a run may take (duration / timestep; the paper plant
+  // steps once per control period): a typo such as duration = 1e6 with
+  // timestep = 1e-5 is refused instead of running for days. The default,
+  // 1e7, is about an hour of the MuJoCo plant on one core.
+  std::int64_t max_steps = 10000000;
 };
 
 struct ScenarioVehicle {
@@ -49,7 +54,7 @@ struct ScenarioPid {
 
 struct ScenarioNpc {
   int max_iterations = 50;
-  double max_time = 0.05;      // per sample [s]
+  double max_time = 0.0;       // per program [s]; 0: none (reproducible); > 0: see run.h
   double tolerance = 1e-6;     // relative tolerance on the cost
   bool force_failure = false;  // testing: make every solve fail
 };
@@ -65,6 +70,9 @@ struct ScenarioController {
   std::string linearization = "paper";   // paper | taylor | quasi-lpv
   int hildreth_max_iterations = 200;
   double hildreth_tolerance = 1e-8;
+  // SOR omega in (0, 2); 1 is the paper's plain Hildreth step, 1.7 the
+  // value that brought the fewest QPs of the paper scenario to the cap.
+  double hildreth_relaxation = 1.7;
   double soft_penalty = 1e4;  // exact penalty on output-bound slack
   // The predictive controllers constrain |pitch| <= pitch_limit - backoff
   // (constraint tightening: a margin for the physics not being the model);

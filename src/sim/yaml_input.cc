@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "src/sim/yaml_structure.h"
+
 namespace auvdive {
 
 std::string read_input_file(const std::string& path, const std::string& what) {
@@ -15,10 +17,17 @@ std::string read_input_file(const std::string& path, const std::string& what) {
 
 YAML::Node parse_yaml_mapping(const std::string& text, const std::string& source,
                               const std::string& what) {
+  check_yaml_structure(text, source);
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
+    // yaml-cpp says "bad file" when the text ends inside an open flow list
+    // or mapping.
+    if (e.msg == YAML::ErrorMsg::BAD_FILE) {
+      throw ScenarioError(source + ": not valid YAML: line " + std::to_string(e.mark.line + 1) +
+                          ": the text ends inside an unclosed '[' or '{'");
+    }
     throw ScenarioError(source + ": not valid YAML: " + e.what());
   }
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
@@ -37,7 +46,11 @@ void fail_expected(const std::string& source, const std::string& key, const std:
                    const YAML::Node& got) {
   std::ostringstream os;
   os << source << ": " << key << ": expected " << what << ", got " << describe_yaml(got);
-  if (got.IsDefined() && got.Mark().line >= 0) os << " (line " << got.Mark().line + 1 << ")";
+  // A --set value has no line (its node's mark is line 1 of the option's text).
+  const bool from_option = source.rfind("--set ", 0) == 0;
+  if (!from_option && got.IsDefined() && got.Mark().line >= 0) {
+    os << " (line " << got.Mark().line + 1 << ")";
+  }
   throw ScenarioError(os.str());
 }
 

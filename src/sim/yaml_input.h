@@ -16,7 +16,9 @@ namespace auvdive {
 std::string read_input_file(const std::string& path, const std::string& what);
 
 // The text as a YAML mapping (empty text: an empty mapping);
-// "<source>: not valid YAML: ..." or "<source>: expected a mapping of <what>".
+// "<source>: not valid YAML: ..." or "<source>: expected a mapping of <what>",
+// or one of check_yaml_structure's failures (duplicate keys, non-scalar
+// keys, an unterminated quoted string, too deep nesting; yaml_structure.h).
 YAML::Node parse_yaml_mapping(const std::string& text, const std::string& source,
                               const std::string& what);
 
@@ -24,7 +26,7 @@ YAML::Node parse_yaml_mapping(const std::string& text, const std::string& source
 std::string describe_yaml(const YAML::Node& n);
 
 // Throws "<source>: <key>: expected <what>, got <describe_yaml(got)>
-// (line N)".
+// (line N)"; without the line when source is a --set text ("--set k=v").
 [[noreturn]] void fail_expected(const std::string& source, const std::string& key,
                                 const std::string& what, const YAML::Node& got);
 
