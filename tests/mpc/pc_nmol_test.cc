@@ -43,7 +43,9 @@ TEST_P(PaperClosedLoop, HoldsEveryConstraintAndSettlesBy40Seconds) {
         EXPECT_LE(std::abs(out.u[kStern]), 25 * kDeg + 1e-12);
         EXPECT_LE((out.u - u_prev).cwiseAbs().maxCoeff(), du + 1e-12);
         // Hildreth at its cap falls back to the exact plan (pc_nmol.h).
-        if (backend == QpBackend::kActiveSet) EXPECT_NE(out.status, SolveStatus::kFallback);
+        if (backend == QpBackend::kActiveSet) {
+          EXPECT_NE(out.status, SolveStatus::kFallback);
+        }
         EXPECT_NE(out.status, SolveStatus::kInfeasible);
         EXPECT_NE(out.status, SolveStatus::kSoft);  // never needed here
         if (c.last_step_solved_qp()) {
@@ -341,7 +343,9 @@ TEST(PcNmol, WavePushMakesTheHardQpInfeasibleAndTheControllerStillActs) {
           EXPECT_LE(std::abs(out.u[kStern]), 25 * kDeg + 1e-12);
           EXPECT_LE((out.u - u_prev).cwiseAbs().maxCoeff(), du + 1e-12);
           EXPECT_TRUE(std::isfinite(out.max_violation));
-          if (backend == QpBackend::kActiveSet) EXPECT_NE(out.status, SolveStatus::kFallback);
+          if (backend == QpBackend::kActiveSet) {
+            EXPECT_NE(out.status, SolveStatus::kFallback);
+          }
           EXPECT_NE(out.status, SolveStatus::kInfeasible);
           if (out.status == SolveStatus::kSoft) {
             ++soft;
