@@ -24,6 +24,9 @@ TEST(MujocoFailureTime, ABlowUpNamesTheTimeItHappenedNotTheResetClock) {
   p.q = 1e9;  // below MuJoCo's bad-velocity bound (1e10): the acceleration is what fails
   plant.set_pose(p);
   EXPECT_FALSE(plant.step(Vector2::Zero()));
+  // MuJoCo did reset the data, clock included: reading it now gives the
+  // wrong time (what the status used to say).
+  EXPECT_LT(plant.time(), 0.01);
   const std::string failure = plant.failure();
   ASSERT_NE(failure.find("MuJoCo reported a bad"), std::string::npos) << failure;
   EXPECT_NE(failure.find("near t = 0.251 s"), std::string::npos) << failure;
