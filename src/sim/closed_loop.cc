@@ -48,9 +48,19 @@ std::unique_ptr<Plant> make_plant(const RunModel& m) {
   }
 }
 
-std::unique_ptr<Observer> make_loop_observer(const ObserverConfig& c, const Plant& plant) {
+std::unique_ptr<Observer> make_loop_observer(const ObserverConfig& c, const Plant& plant,
+                                             const std::string& source) {
   if (c.type == ObserverType::kTruth) return std::make_unique<PlantStateObserver>(plant);
-  return make_observer(c);
+  try {
+    return make_observer(c);
+  } catch (const std::runtime_error& e) {
+    // an infeasible LMI design is a bad choice of observer.lipschitz
+    std::ostringstream os;
+    os << source << ": observer.lipschitz = " << c.lipschitz << ": " << e.what()
+       << "; with the paper's model the LMI designs are feasible up to observer.lipschitz = "
+       << kLargestFeasibleLipschitz << " (the default is 0.01)";
+    throw ScenarioError(os.str());
+  }
 }
 
 std::unique_ptr<Controller> make_controller(const RunModel& m) {
@@ -70,10 +80,10 @@ std::unique_ptr<Controller> make_controller(const RunModel& m) {
 ClosedLoop::ClosedLoop(const RunModel& model)
     : model_(model),
       plant_(make_plant(model)),
-      observer_(make_loop_observer(model.observer, *plant_)),
+      observer_(make_loop_observer(model.observer, *plant_, model.scenario.source)),
       controller_(make_controller(model)) {
   if (model.compare_observer) {
-    compare_observer_ = make_loop_observer(*model.compare_observer, *plant_);
+    compare_observer_ = make_loop_observer(*model.compare_observer, *plant_, model.scenario.source);
   }
 }
 

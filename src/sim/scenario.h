@@ -48,6 +48,11 @@ struct ScenarioPlant {
   PlantType type = PlantType::kPaper;
   std::string model = "models/dolphin_mk2.xml";  // MJCF, relative to the scenario's directory
   physics::MujocoStepSettings mujoco;            // timestep, integrator, wave_update_period
+  // Most physics steps a run may take (duration / timestep; the paper plant
+  // steps once per control period): a typo such as duration = 1e6 with
+  // timestep = 1e-5 is refused instead of running for days. The default,
+  // 1e7, is about an hour of the MuJoCo plant on one core.
+  std::int64_t max_steps = 10000000;
 };
 
 struct ScenarioVehicle {
@@ -64,7 +69,9 @@ struct ScenarioController {
   // loop's control period for every controller), weights, QP backend,
   // linearization, Hildreth's cap and the soft penalty. NPC uses the same
   // horizon, weights and penalty (the two differ in their prediction).
-  PcNmolConfig predictive;
+  // The testbed's Hildreth over-relaxes (SOR omega 1.7 brought the fewest
+  // QPs of the paper scenario to the cap); the library keeps the paper's 1.
+  PcNmolConfig predictive{.hildreth_relaxation = 1.7};
   NpcConfig npc;  // its solver settings: max_iterations, max_time, tolerance, force_failure
   PidConfig pid;  // its gains
   // The predictive controllers constrain |pitch| <= pitch_limit - backoff
