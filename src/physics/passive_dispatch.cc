@@ -45,12 +45,6 @@ void install_dispatcher() {
   });
 }
 
-thread_local std::string last_warning;
-
-void quiet_warning(const char* msg) {
-  last_warning = msg ? msg : "";
-}
-
 }  // namespace
 
 PassiveRegistration::PassiveRegistration(const mjData* d, Hydrodynamics* hydro) : data_(d) {
@@ -74,18 +68,6 @@ int registered_passive_models() {
 
 bool passive_dispatcher_installed() {
   return mjcb_passive == dispatch;
-}
-
-void install_quiet_mujoco_warnings() {
-  static std::once_flag once;
-  std::call_once(once, [] { mju_user_warning = quiet_warning; });
-}
-
-const char* take_mujoco_warning() {
-  thread_local std::string taken;
-  taken.swap(last_warning);
-  last_warning.clear();
-  return taken.c_str();
 }
 
 }  // namespace auvdive::physics

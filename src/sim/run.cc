@@ -57,6 +57,10 @@ std::string observer_name(ObserverType t) {
 
 }  // namespace
 
+double wall_clock_limit(const Scenario& s) {
+  return s.controller.type == ControllerType::kNpc ? s.controller.npc.max_time : 0.0;
+}
+
 nlohmann::json make_summary(const Scenario& s, const LoopResult& loop, const Metrics& m) {
   json j;
   j["status"] = loop.status;
@@ -78,6 +82,7 @@ nlohmann::json make_summary(const Scenario& s, const LoopResult& loop, const Met
                         {"rmse_pitch_rate", number(m.compare_rmse_pitch_rate)}}}};
   }
   j["qp_status_counts"] = m.status_counts;
+  j["reproducible"] = wall_clock_limit(s) == 0.0;
   return j;
 }
 
@@ -246,8 +251,8 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
     const int nq = static_cast<int>(loop.plant().configuration().size());
     if (opt.out_dir.empty() || nq == 0) return;
     failures.attempt([&] {
-      trajectory = std::make_unique<TrajectoryWriter>(opt.out_dir + "/trajectory.csv",
-                                                      s.render.fps, nq, scenario_yaml);
+      trajectory = std::make_unique<TrajectoryWriter>(opt.out_dir + "/trajectory.csv", s.render.fps,
+                                                      nq, scenario_yaml);
     });
     if (!trajectory) return;
     loop.plant().set_substep_hook([&trajectory, &model](const Plant& plant) {
