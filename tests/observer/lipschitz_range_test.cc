@@ -14,13 +14,13 @@ namespace {
 TEST(LipschitzRange, BothDesignsAreFeasibleJustBelowTheLimitAndNeitherJustAbove) {
   ObserverConfig c;
   c.model = paper_model();
-  c.gain = "lmi";
-  for (const char* type : {"roso", "foso"}) {
+  c.gain = RosoGainChoice::kLmi;
+  for (ObserverType type : {ObserverType::kRoso, ObserverType::kFoso}) {
     c.type = type;
     c.lipschitz = 0.98 * kLargestFeasibleLipschitz;
-    EXPECT_NO_THROW(make_observer(c)) << type;
+    EXPECT_NO_THROW(make_observer(c)) << static_cast<int>(type);
     c.lipschitz = 1.02 * kLargestFeasibleLipschitz;
-    EXPECT_THROW(make_observer(c), std::runtime_error) << type;
+    EXPECT_THROW(make_observer(c), std::runtime_error) << static_cast<int>(type);
   }
 }
 

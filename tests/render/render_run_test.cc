@@ -315,7 +315,7 @@ TEST(FeltSea, TheDrawnSeaIsScaledByTheLoadScale) {
   EXPECT_TRUE(felt_sea(waves, 0.0)->is_calm());
   // the HUD says what was scaled
   Scenario s;
-  s.waves.spectrum = "pierson-moskowitz";
+  s.waves.sea.spectrum = ocean::SpectrumType::kPiersonMoskowitz;
   EXPECT_EQ(hud_labels(s).note, "");
   s.waves.load_scale = 0.5;
   EXPECT_THAT(hud_labels(s).note, testing::HasSubstr("x0.5 (waves.load_scale)"));
