@@ -105,7 +105,8 @@ if(AUVDIVE_BUILD_TESTBED)
   auvdive_area(physics src/physics auvdive_plant auvdive_ocean auvdive_dive_model mujoco::mujoco
     PRIVATE Threads::Threads)
   auvdive_area(sim src/sim auvdive_plant auvdive_ocean auvdive_physics auvdive_controllers
-    auvdive_report yaml-cpp nlohmann_json::nlohmann_json PRIVATE Threads::Threads)
+    auvdive_report yaml-cpp nlohmann_json::nlohmann_json PRIVATE Threads::Threads
+    ${CMAKE_DL_LIBS})  # dlopen: plugin_controller.cc
   auvdive_area(render src/render auvdive_sim auvdive_physics auvdive_ocean mujoco::mujoco
     PRIVATE PkgConfig::OSMESA PkgConfig::PNG)
   add_library(auvdive_core INTERFACE)
@@ -154,6 +155,11 @@ if(AUVDIVE_BUILD_TESTS)
       endif()
     endif()
   endforeach()
+endif()
+
+# --- example controller plugins (after the tests: test_plugin needs them) ---
+if(AUVDIVE_BUILD_TESTBED)
+  add_subdirectory(examples/plugins)
 endif()
 
 # --- benchmarks: bench/*.cc, built but not run by the tests ---------------

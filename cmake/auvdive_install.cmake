@@ -58,9 +58,15 @@ function(auvdive_install_component component)
     DESTINATION ${AUVDIVE_INSTALL_CMAKEDIR} COMPONENT ${component})
 endfunction()
 
-# controllers/interfaces.h belongs to no area; it goes with the controllers.
+# controllers/interfaces.h and the plugin ABI controllers/controller_plugin.h
+# belong to no area; they go with the controllers. The plugin header is
+# also installed as include/auvdive/controller_plugin.h, for a plugin built
+# with -I <prefix>/include/auvdive (or <auvdive/controller_plugin.h>).
 install(FILES ${CMAKE_SOURCE_DIR}/controllers/interfaces.h
+  ${CMAKE_SOURCE_DIR}/controllers/controller_plugin.h
   DESTINATION ${AUVDIVE_INSTALL_INCLUDEDIR}/controllers COMPONENT controllers)
+install(FILES ${CMAKE_SOURCE_DIR}/controllers/controller_plugin.h
+  DESTINATION ${AUVDIVE_INSTALL_INCLUDEDIR} COMPONENT controllers)
 auvdive_install_component(controllers
   auvdive_controllers auvdive_dive_model auvdive_observer auvdive_mpc auvdive_baseline)
 if(AUVDIVE_BUILD_TESTBED)

@@ -12,6 +12,7 @@
 #include "controllers/observer/observer_factory.h"
 #include "src/physics/mujoco_plant.h"
 #include "src/plant/paper_plant.h"
+#include "src/sim/plugin_controller.h"
 
 namespace auvdive {
 namespace {
@@ -52,7 +53,9 @@ std::unique_ptr<Observer> make_loop_observer(const ObserverConfig& c, const Plan
   return make_observer(c);
 }
 
-std::unique_ptr<Controller> make_controller(const RunModel& m) {
+// `measured` gives the measurement of the sample being decided (a
+// plugin's input carries it).
+std::unique_ptr<Controller> make_controller(const RunModel& m, std::function<Vector2()> measured) {
   switch (m.controller) {
     case ControllerType::kPid:
       return std::make_unique<PidController>(m.pid);
@@ -60,6 +63,8 @@ std::unique_ptr<Controller> make_controller(const RunModel& m) {
       return std::make_unique<PcNmolController>(m.pc_nmol);
     case ControllerType::kNpc:
       return std::make_unique<NpcController>(m.npc);
+    case ControllerType::kPlugin:
+      return std::make_unique<PluginController>(m.plugin, std::move(measured));
   }
   throw std::logic_error("unknown controller type");
 }
@@ -70,7 +75,7 @@ ClosedLoop::ClosedLoop(const RunModel& model)
     : model_(model),
       plant_(make_plant(model)),
       observer_(make_loop_observer(model.observer, *plant_)),
-      controller_(make_controller(model)) {
+      controller_(make_controller(model, [this] { return current_.y; })) {
   if (model.compare_observer) {
     compare_observer_ = make_loop_observer(*model.compare_observer, *plant_);
   }

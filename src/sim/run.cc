@@ -227,6 +227,9 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
     if (s.plant.type == PlantType::kMujoco) {
       resolved.plant.model = fs::absolute(s.model_path()).string();
     }
+    if (s.controller.type == ControllerType::kPlugin) {
+      resolved.controller.plugin.path = fs::absolute(s.plugin_path()).string();
+    }
     std::ofstream(opt.out_dir + "/scenario.yaml") << scenario_to_yaml(resolved);
     log.open(opt.out_dir + "/log.csv");
     if (!log) throw std::runtime_error("cannot write " + opt.out_dir + "/log.csv");

@@ -75,6 +75,16 @@ RunModel build_run_model(const Scenario& s) {
   m.npc.model = design;
   m.npc.horizon = m.pc_nmol.horizon;
   m.npc.soft_penalty = m.pc_nmol.soft_penalty;
+  if (m.controller == ControllerType::kPlugin) {
+    m.plugin.library = PluginLibrary::load(s.plugin_path(), "controller.plugin.path");
+    m.plugin.config_json = s.controller.plugin.config;
+    m.plugin.period = m.period;
+    m.plugin.actuator = actuator;
+    m.plugin.outputs = s.constraints.outputs;
+    // one instance created and destroyed, so that a configuration the
+    // plugin refuses is an input error before any file of the run is written
+    PluginController probe(m.plugin, [] { return Vector2::Zero(); });
+  }
   return m;
 }
 

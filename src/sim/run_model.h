@@ -10,6 +10,7 @@
 
 #include "controllers/interfaces.h"
 #include "src/ocean/wave_field.h"
+#include "src/sim/plugin_controller.h"
 #include "src/sim/scenario.h"
 
 namespace auvdive {
@@ -42,10 +43,13 @@ struct RunModel {
   PidConfig pid;
   PcNmolConfig pc_nmol;
   NpcConfig npc;
+  PluginConfig plugin;  // controller type kPlugin: the loaded library and its configuration
 };
 
-// Builds the model of a validated scenario (including its sea). Throws
-// ScenarioError for a sea the ocean module rejects; building the parts
+// Builds the model of a validated scenario (including its sea, and a
+// controller plugin's library, loaded and checked, and its configuration:
+// one instance created and destroyed). Throws ScenarioError for a sea the
+// ocean module rejects and a plugin that does not load or create; building the parts
 // (ClosedLoop) reports an MJCF that does not load.
 RunModel build_run_model(const Scenario& s);
 

@@ -10,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -21,7 +22,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-enum class Kind { kDouble, kInt, kInt64, kString, kChoice, kBool, kDepthRef };
+// kJson: any YAML value, stored as JSON text (controller.plugin.config).
+enum class Kind { kDouble, kInt, kInt64, kString, kChoice, kBool, kDepthRef, kJson };
 
 // One scenario key: its dotted path, type, range or choices, and where it
 // lives in the Scenario struct.
@@ -83,6 +85,9 @@ Field text(std::string path, std::function<void*(Scenario&)> ref) {
 Field flag(std::string path, std::function<void*(Scenario&)> ref) {
   return Field{std::move(path), Kind::kBool, std::move(ref), -kInf, kInf, false, {}, 1.0, ""};
 }
+Field json(std::string path, std::function<void*(Scenario&)> ref) {
+  return Field{std::move(path), Kind::kJson, std::move(ref), -kInf, kInf, false, {}, 1.0, ""};
+}
 Field seed(std::string path, std::function<void*(Scenario&)> ref) {
   return Field{std::move(path), Kind::kInt64, std::move(ref), 0, 9.0e15, false, {}, 1.0, ""};
 }
@@ -112,7 +117,10 @@ const std::vector<Field>& schema() {
       choice<ControllerType>("controller.type", AUVDIVE_REF(controller.type),
                              {{"pid", ControllerType::kPid},
                               {"pc-nmol", ControllerType::kPcNmol},
-                              {"npc", ControllerType::kNpc}}),
+                              {"npc", ControllerType::kNpc},
+                              {"plugin", ControllerType::kPlugin}}),
+      text("controller.plugin.path", AUVDIVE_REF(controller.plugin.path)),
+      json("controller.plugin.config", AUVDIVE_REF(controller.plugin.config)),
       real("controller.period", AUVDIVE_REF(controller.predictive.horizon.period), 0.001, 10.0,
            "s"),
       integer("controller.horizon", AUVDIVE_REF(controller.predictive.horizon.horizon), 1, 500),
@@ -288,6 +296,64 @@ double read_number(const YAML::Node& n, bool* ok) {
   return v;
 }
 
+// A plain YAML scalar as JSON: a number, boolean or null if it reads as
+// one, else a string.
+nlohmann::json plain_scalar_json(const std::string& v) {
+  if (!v.empty()) {
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (*end == '\0' && std::isfinite(x)) return x;
+  }
+  if (v == "true") return true;
+  if (v == "false") return false;
+  if (v == "null" || v == "~") return nullptr;
+  return v;
+}
+
+// A YAML value as JSON: plain scalars that read as numbers, booleans or
+// null become those, quoted (or tagged) scalars and other plain ones strings.
+nlohmann::json yaml_to_json(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: {
+      nlohmann::json j = nlohmann::json::object();
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        j[it->first.as<std::string>()] = yaml_to_json(it->second);
+      }
+      return j;
+    }
+    case YAML::NodeType::Sequence: {
+      nlohmann::json j = nlohmann::json::array();
+      for (const auto& e : n) j.push_back(yaml_to_json(e));
+      return j;
+    }
+    case YAML::NodeType::Scalar:
+      // plain: not quoted, no tag
+      return n.Tag() == "?" ? plain_scalar_json(n.Scalar()) : nlohmann::json(n.Scalar());
+    default:
+      return nullptr;
+  }
+}
+
+YAML::Node json_to_yaml(const nlohmann::json& j) {
+  if (j.is_object()) {
+    YAML::Node n(YAML::NodeType::Map);
+    for (const auto& [k, v] : j.items()) n[k] = json_to_yaml(v);
+    return n;
+  }
+  if (j.is_array()) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (const auto& v : j) n.push_back(json_to_yaml(v));
+    return n;
+  }
+  if (j.is_number()) return YAML::Node(fmt(j.get<double>()));
+  if (j.is_boolean()) return YAML::Node(j.get<bool>() ? "true" : "false");
+  if (j.is_null()) return YAML::Node(YAML::NodeType::Null);
+  YAML::Node n(j.get<std::string>());
+  // a string that would read back as a number, boolean or null: tagged !!str
+  if (!plain_scalar_json(j.get<std::string>()).is_string()) n.SetTag("tag:yaml.org,2002:str");
+  return n;
+}
+
 void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::string& source) {
   void* p = f.ref(s);
   bool ok = false;
@@ -337,6 +403,10 @@ void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::str
       }
       break;
     }
+    case Kind::kJson:
+      if (!n.IsMap()) fail_expected(source, f.path, "a mapping", n);
+      *static_cast<std::string*>(p) = yaml_to_json(n).dump();
+      break;
     case Kind::kDepthRef: {
       auto& pts = *static_cast<std::vector<std::pair<double, double>>*>(p);
       pts.clear();
@@ -383,6 +453,15 @@ std::string keys_under(const std::string& prefix) {
 const Field* find_field(const std::string& path) {
   for (const Field& f : schema()) {
     if (f.path == path) return &f;
+  }
+  return nullptr;
+}
+
+// The mapping key (Kind::kJson) that `path` names a key inside of
+// (controller.plugin.config.gain), or nullptr.
+const Field* json_field_above(const std::string& path) {
+  for (const Field& f : schema()) {
+    if (f.kind == Kind::kJson && path.compare(0, f.path.size() + 1, f.path + ".") == 0) return &f;
   }
   return nullptr;
 }
@@ -444,7 +523,11 @@ void validate(const Scenario& s, const std::string& src) {
           "plant.timestep must divide controller.period (" + fmt(s.plant.mujoco.timestep) +
               " into " + fmt(Ts) + ")");
   }
-  if (s.controller.type != ControllerType::kPid) {
+  if (s.controller.type == ControllerType::kPlugin) {
+    check(!s.controller.plugin.path.empty(), src,
+          "controller.plugin.path: controller.type plugin needs the path of its shared library");
+  }
+  if (s.controller.type == ControllerType::kPcNmol || s.controller.type == ControllerType::kNpc) {
     check(std::abs(Ts - 0.1) < 1e-12, src,
           "controller.period: the predictive controllers use the paper's model at Ts = 0.1 s; "
           "expected 0.1, got " +
@@ -453,9 +536,10 @@ void validate(const Scenario& s, const std::string& src) {
 }
 
 void apply_override(YAML::Node& root, const Override& o, const std::string& source) {
-  // The path must name a key of the schema, so a typo is caught here with
-  // the same message as in a file.
+  // The path must name a key of the schema (or one inside a mapping key),
+  // so a typo is caught here with the same message as in a file.
   const Field* f = find_field(o.path);
+  if (!f) f = json_field_above(o.path);
   if (!f) {
     const auto dot = o.path.rfind('.');
     const std::string prefix = dot == std::string::npos ? "" : o.path.substr(0, dot + 1);
@@ -485,8 +569,11 @@ double ScenarioReference::depth_at(double t) const {
   return p.back().second;
 }
 
-std::string Scenario::model_path() const {
-  std::filesystem::path m(plant.model);
+namespace {
+// A relative path tried against the scenario's directory, then the
+// directory above it, then as given.
+std::string resolve_input_path(const std::string& path, const std::string& source_dir) {
+  std::filesystem::path m(path);
   if (m.is_absolute()) return m.string();
   // Relative paths are tried against the scenario's directory, then the
   // directory above it (scenarios/ sits beside models/), then as given.
@@ -497,6 +584,15 @@ std::string Scenario::model_path() const {
     if (std::filesystem::exists(candidate)) return candidate.string();
   }
   return m.string();
+}
+}  // namespace
+
+std::string Scenario::model_path() const {
+  return resolve_input_path(plant.model, source_dir);
+}
+
+std::string Scenario::plugin_path() const {
+  return resolve_input_path(controller.plugin.path, source_dir);
 }
 
 Override parse_override(const std::string& text) {
@@ -525,6 +621,21 @@ Scenario with_overrides(const Scenario& base, const std::vector<Override>& overr
   Scenario s = base;
   for (const Override& o : overrides) {
     const Field* f = find_field(o.path);
+    if (const Field* above = f ? nullptr : json_field_above(o.path)) {
+      // a key inside the mapping: a.b.c=v sets /b/c of its JSON
+      auto* text = static_cast<std::string*>(above->ref(s));
+      nlohmann::json j = nlohmann::json::parse(*text);
+      std::string pointer;
+      std::stringstream ss(o.path.substr(above->path.size() + 1));
+      for (std::string p; std::getline(ss, p, '.');) pointer += "/" + p;
+      try {
+        j[nlohmann::json::json_pointer(pointer)] = yaml_to_json(parse_override_value(o));
+      } catch (const nlohmann::json::exception&) {
+        throw ScenarioError(source + ": " + o.path + ": cannot set inside a non-mapping value");
+      }
+      *text = j.dump();
+      continue;
+    }
     if (!f) {
       const auto dot = o.path.rfind('.');
       const std::string prefix = dot == std::string::npos ? "" : o.path.substr(0, dot + 1);
@@ -582,6 +693,9 @@ std::string scenario_to_yaml(const Scenario& s_in) {
         break;
       case Kind::kBool:
         leaf = *static_cast<bool*>(p) ? "true" : "false";
+        break;
+      case Kind::kJson:
+        leaf = json_to_yaml(nlohmann::json::parse(*static_cast<std::string*>(p)));
         break;
       case Kind::kDepthRef: {
         const auto& pts = *static_cast<std::vector<std::pair<double, double>>*>(p);

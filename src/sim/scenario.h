@@ -33,7 +33,9 @@ class ScenarioError : public std::runtime_error {
 
 // What drives the loop, as the scenario names it ("paper", "mujoco").
 enum class PlantType { kPaper, kMujoco };
-enum class ControllerType { kPid, kPcNmol, kNpc };
+// kPlugin: a shared library of controllers/controller_plugin.h
+// (controller.plugin.*).
+enum class ControllerType { kPid, kPcNmol, kNpc, kPlugin };
 // The predictive controllers' and observers' model: the paper's, or the
 // paper's with g switched off (linear).
 enum class PredictionModel { kPaper, kLinear };
@@ -58,8 +60,15 @@ struct ScenarioVehicle {
   double pitch_inertia = 8900.0;  // effective pitch inertia for the paper plant [kg m^2]
 };
 
+// A controller plugin (controller.type: plugin).
+struct ScenarioPlugin {
+  std::string path;           // the shared library, relative to the scenario's directory
+  std::string config = "{}";  // controller.plugin.config (any mapping) as JSON text
+};
+
 struct ScenarioController {
   ControllerType type = ControllerType::kPid;
+  ScenarioPlugin plugin;
   // PC-NMOL's settings: the horizon (controller.period is its period, the
   // loop's control period for every controller), weights, QP backend,
   // linearization, Hildreth's cap and the soft penalty. NPC uses the same
@@ -153,6 +162,8 @@ struct Scenario {
 
   // plant.model resolved against the scenario's directory.
   std::string model_path() const;
+  // controller.plugin.path resolved the same way.
+  std::string plugin_path() const;
 };
 
 // One --set override: "a.b.c=value" (value in YAML syntax).
