@@ -67,6 +67,7 @@ int auvdive_controller_step(void* handle, const auvdive_controller_input* in,
   const double det = -0.186 * -0.092 - -0.109 * 0.087;
   out->u_cmd[0] = (-0.092 * a_w + 0.109 * a_q) / det;
   out->u_cmd[1] = (-0.087 * a_w - 0.186 * a_q) / det;
+  out->iterations = 3; /* reported as qp_iterations */
   if (in->t >= self->nan_at - 1e-9) out->u_cmd[1] = NAN;
   return 0;
 }

@@ -10,7 +10,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "src/sim/closed_loop.h"
 #include "src/sim/csv_table.h"
+#include "src/sim/run_model.h"
 #include "src/sim/scenario.h"
 #include "tests/app/cli_test.h"
 
@@ -207,6 +209,8 @@ TEST(PluginFailures, ANanCommandStopsTheRun) {
                             "--set " + quoted("controller.plugin.config={nan_at: 3}"), d);
   EXPECT_EQ(r.status, 1) << r.output;
   expect_stopped_at(d, "the controller returned a non-finite elevator command at t = 3 s", 3.0);
+  // the plugin's iteration count is logged
+  EXPECT_EQ(read_csv((d / "log.csv").string()).at("qp_iterations").front(), 3.0);
   fs::remove_all(d);
 }
 
@@ -254,6 +258,33 @@ TEST(PluginSweep, TwoThreadsGiveTheSameRunsAsOne) {
   EXPECT_NE(nlohmann::json::parse(one.at(0))["metrics"],
             nlohmann::json::parse(one.at(1))["metrics"]);
   fs::remove_all(d);
+}
+
+// reset() gives a fresh instance: a second episode of the same loop (the
+// plugin's depth integral would carry over otherwise) repeats the first.
+TEST(PluginLoop, ResetStartsTheSameEpisodeAgain) {
+  const Scenario s = load_scenario(
+      std::string(AUVDIVE_SOURCE_DIR) + "/" + kScenario,
+      {parse_override("controller.plugin.path=" + plugin("pd")), parse_override("duration=20"),
+       parse_override("controller.plugin.config.depth_ki=0.05")});
+  const RunModel model = build_run_model(s);
+  ClosedLoop loop(model);
+  auto episode = [&] {
+    loop.reset();
+    while (loop.step()) {
+    }
+    EXPECT_TRUE(loop.ok()) << loop.status();
+    return loop.take_rows();
+  };
+  const auto first = episode();
+  const auto second = episode();
+  ASSERT_EQ(first.size(), 201u);
+  ASSERT_EQ(second.size(), first.size());
+  for (size_t k = 0; k < first.size(); ++k) {
+    ASSERT_EQ(first[k].u_cmd, second[k].u_cmd) << "sample " << k;
+  }
+  // the integral is there to be carried: the last command is not the first
+  EXPECT_NE(first.back().u_cmd, first.front().u_cmd);
 }
 
 // The keys.
