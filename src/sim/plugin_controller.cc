@@ -68,7 +68,11 @@ PluginController::PluginController(PluginConfig config, std::function<Vector2()>
 }
 
 PluginController::~PluginController() {
-  if (self_) cfg_.library->destroy(self_);
+  try {
+    if (self_) cfg_.library->destroy(self_);
+  } catch (...) {
+    // a C++ plugin's destroy threw: nothing to report from a destructor
+  }
 }
 
 void* PluginController::create_instance() const {
