@@ -3,8 +3,8 @@
 #include <stdexcept>
 
 #include "src/app/commands.h"
-#include "src/report/output_file.h"
 #include "src/render/compare_video.h"
+#include "src/report/output_file.h"
 #include "src/sim/compare.h"
 
 namespace auvdive::app {

@@ -13,6 +13,7 @@
 #include "src/physics/mujoco_plant.h"
 #include "src/plant/paper_plant.h"
 #include "src/sim/interrupt.h"
+#include "src/sim/plugin_controller.h"
 
 namespace auvdive {
 namespace {
@@ -63,7 +64,9 @@ std::unique_ptr<Observer> make_loop_observer(const ObserverConfig& c, const Plan
   }
 }
 
-std::unique_ptr<Controller> make_controller(const RunModel& m) {
+// `measured` gives the measurement of the sample being decided (a
+// plugin's input carries it).
+std::unique_ptr<Controller> make_controller(const RunModel& m, std::function<Vector2()> measured) {
   switch (m.controller) {
     case ControllerType::kPid:
       return std::make_unique<PidController>(m.pid);
@@ -71,6 +74,8 @@ std::unique_ptr<Controller> make_controller(const RunModel& m) {
       return std::make_unique<PcNmolController>(m.pc_nmol);
     case ControllerType::kNpc:
       return std::make_unique<NpcController>(m.npc);
+    case ControllerType::kPlugin:
+      return std::make_unique<PluginController>(m.plugin, std::move(measured));
   }
   throw std::logic_error("unknown controller type");
 }
@@ -81,7 +86,7 @@ ClosedLoop::ClosedLoop(const RunModel& model)
     : model_(model),
       plant_(make_plant(model)),
       observer_(make_loop_observer(model.observer, *plant_, model.scenario.source)),
-      controller_(make_controller(model)) {
+      controller_(make_controller(model, [this] { return current_.y; })) {
   if (model.compare_observer) {
     compare_observer_ = make_loop_observer(*model.compare_observer, *plant_, model.scenario.source);
   }

@@ -235,6 +235,9 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
     if (s.plant.type == PlantType::kMujoco) {
       resolved.plant.model = fs::absolute(s.model_path()).string();
     }
+    if (s.controller.type == ControllerType::kPlugin) {
+      resolved.controller.plugin.path = fs::absolute(s.plugin_path()).string();
+    }
     scenario_yaml = scenario_to_yaml(resolved);
     failures.attempt([&] { write_output_file(opt.out_dir + "/scenario.yaml", scenario_yaml); });
     log.open(opt.out_dir + "/log.csv");

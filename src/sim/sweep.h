@@ -254,12 +254,12 @@ struct SweepOptions {
 };
 
 struct SweepOutcome {
-  long shard_runs = 0;   // runs in this shard
-  long resumed = 0;      // found in runs.jsonl
-  long executed = 0;     // run now
-  long retried = 0;      // error records found in runs.jsonl and run again
-  long errors = 0;       // records in the directory with an "error: ..." status (a run that
-                         // threw), after this invocation: not only this invocation's
+  long shard_runs = 0;  // runs in this shard
+  long resumed = 0;     // found in runs.jsonl
+  long executed = 0;    // run now
+  long retried = 0;     // error records found in runs.jsonl and run again
+  long errors = 0;      // records in the directory with an "error: ..." status (a run that
+                        // threw), after this invocation: not only this invocation's
   // merge_sweeps only: the sweep's indices no input holds, those recorded
   // with an "error: ..." status, and the N of the inputs' --shard I/N when
   // they agree (else 0)

@@ -127,7 +127,8 @@ TEST(ScenarioTest, ChoicesBecomeEnumsAndBackToTheirNames) {
   EXPECT_EQ(choice_name("waves.spectrum", s.waves.sea.spectrum), "jonswap");
   EXPECT_EQ(choice_name("duration", 0), "");  // not a choice key
   // the controllers library names its enums as the scenario does
-  for (Linearization l : {Linearization::kPaper, Linearization::kTaylor, Linearization::kQuasiLpv}) {
+  for (Linearization l :
+       {Linearization::kPaper, Linearization::kTaylor, Linearization::kQuasiLpv}) {
     EXPECT_EQ(choice_name("controller.linearization", l), linearization_name(l));
   }
   for (QpBackend b : {QpBackend::kActiveSet, QpBackend::kHildreth}) {
