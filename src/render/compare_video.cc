@@ -115,11 +115,7 @@ CompareVideoReport render_compare_video(const std::vector<std::string>& run_dirs
   FrameStyle style;
   style.width = opt.panel_width;
   style.height = opt.panel_height;
-  const std::string camera =
-      opt.camera.empty() ? choice_name("render.camera", first.render.camera) : opt.camera;
-  if (!parse_camera_view(camera, &style.camera)) {
-    throw std::invalid_argument("compare --video: unknown camera '" + camera + "'");
-  }
+  style.camera = choose_camera(opt.camera, first.render.camera, "compare --video");
 
   // the schedules, and one framing for all panels
   double z_min = 0.0, ref_max = 0.0;

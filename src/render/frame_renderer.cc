@@ -9,6 +9,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "src/sim/scenario.h"
+
 namespace auvdive::render {
 namespace {
 
@@ -96,6 +98,16 @@ bool parse_camera_view(const std::string& name, CameraView* out) {
   else
     return false;
   return true;
+}
+
+CameraView choose_camera(const std::string& option, RenderCamera scenario, const std::string& who) {
+  const std::string name = option.empty() ? choice_name("render.camera", scenario) : option;
+  CameraView view;
+  if (!parse_camera_view(name, &view)) {
+    throw std::invalid_argument(who + ": unknown camera '" + name +
+                                "' (expected profile, side, chase, below or above)");
+  }
+  return view;
 }
 
 const char* camera_view_name(CameraView v) {

@@ -28,6 +28,10 @@
 #include "src/render/render_model.h"
 #include "src/render/sea_surface.h"
 
+namespace auvdive {
+enum class RenderCamera;  // src/sim/scenario.h
+}
+
 namespace auvdive::render {
 
 // Where the camera that follows the vehicle looks from.
@@ -42,6 +46,11 @@ enum class CameraView {
 // Parses "profile", "side", "chase", "below", "above"; false on anything else.
 bool parse_camera_view(const std::string& name, CameraView* out);
 const char* camera_view_name(CameraView v);
+
+// The camera of a render: the --camera option's name when given, else the
+// scenario's render.camera. Throws std::invalid_argument starting with
+// `who` for a name that is no camera.
+CameraView choose_camera(const std::string& option, RenderCamera scenario, const std::string& who);
 
 struct FrameStyle {
   int width = 1280;

@@ -204,12 +204,7 @@ RenderReport render_trajectory(const Scenario& s, const Trajectory& tr,
   FrameStyle style;
   style.width = rep.width;
   style.height = rep.height;
-  const std::string camera =
-      opt.camera.empty() ? choice_name("render.camera", s.render.camera) : opt.camera;
-  if (!parse_camera_view(camera, &style.camera)) {
-    throw std::invalid_argument("render: unknown camera '" + camera +
-                                "' (expected profile, side, chase, below or above)");
-  }
+  style.camera = choose_camera(opt.camera, s.render.camera, "render");
   if (opt.png_compression < 0 || opt.png_compression > 9) {
     throw std::invalid_argument("render: PNG compression must be 0..9");
   }
