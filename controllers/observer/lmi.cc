@@ -181,15 +181,100 @@ ScaledSolution solve_design(const std::function<MatrixXd(const VectorXd&)>& lmi_
   return out;
 }
 
-std::string infeasible_message(const char* which, const LmiDesignOptions& o) {
-  std::ostringstream msg;
-  msg << which
-      << ": infeasible: no gain satisfies the LMI with Lipschitz constant Lg = " << o.lipschitz;
-  if (o.fixed_gamma > 0.0) msg << " and gamma1 = " << o.fixed_gamma;
-  msg << " (strictness margin " << o.margin << ", scaled P <= " << o.p_bound
-      << " I); the Lipschitz constant is too large for this model (try a smaller "
-         "observer.lipschitz)";
-  return msg.str();
+template <int N>
+using SquareOf = Eigen::Matrix<double, N, N>;
+template <int N>
+using GainOf = Eigen::Matrix<double, N, 2>;
+
+// The LMI's matrix at (P, Y, eps, gamma), of the problem scaled by s (scaled
+// true) or of the design's own.
+template <int N>
+using LmiOf = std::function<MatrixXd(const SquareOf<N>& P, const GainOf<N>& Y, double epsilon,
+                                     double gamma, bool scaled)>;
+
+// What design_roso and design_foso share. prepare() checks the model (it
+// throws with the reason) and returns the disturbance scale s; then the
+// options are checked, the scaled SDP is solved over P (N x N, upper
+// triangle), Y (N x 2, column major), eps[, gamma], and the answer is mapped
+// back, its gain (*gain) computed and checked on the unscaled LMI (named
+// lmi_name in messages) and by figures(gain). bound_note ends the message of
+// an active P bound. Design is RosoDesign or FosoDesign.
+template <int N, class Design>
+void design_gain(const char* which, const std::function<double()>& prepare,
+                 const LmiDesignOptions& o, const LmiOf<N>& lmi,
+                 const std::function<ErrorFigures(const GainOf<N>&)>& figures, const char* lmi_name,
+                 const char* bound_note, Design* d, GainOf<N>* gain) {
+  const std::string head = std::string(which) + ": ";
+  d->lipschitz = o.lipschitz;
+  double s = 1.0;
+  std::string err;
+  try {
+    s = prepare();
+  } catch (const std::exception& e) {
+    err = e.what();
+  }
+  if (err.empty()) err = check_options(o);
+  if (!err.empty()) {
+    d->status = LmiDesignStatus::kInvalidInput;
+    d->message = head + err;
+    return;
+  }
+  const bool gamma_free = (o.fixed_gamma == 0.0);
+  const double gamma_s_fixed = o.fixed_gamma / s;
+
+  // variables: P (N (N + 1) / 2), Y (2 N), eps, [gamma]
+  constexpr int kY = N * (N + 1) / 2, kEps = kY + 2 * N;
+  const DesignLayout layout{gamma_free ? kEps + 2 : kEps + 1, kEps, gamma_free ? kEps + 1 : -1};
+  auto P_at = [](const VectorXd& v) -> MatrixXd { return symmetric_from(v, 0, N); };
+  auto lmi_at = [&](const VectorXd& v) -> MatrixXd {
+    const SquareOf<N> P = symmetric_from(v, 0, N);
+    const GainOf<N> Y = matrix_from(v, kY, N, 2);
+    return lmi(P, Y, v[kEps], gamma_free ? v[kEps + 1] : gamma_s_fixed, true);
+  };
+  const ScaledSolution sol = solve_design(lmi_at, P_at, layout, o);
+  d->status = sol.status;
+  if (sol.status == LmiDesignStatus::kInfeasible) {
+    std::ostringstream msg;
+    msg << head
+        << "infeasible: no gain satisfies the LMI with Lipschitz constant Lg = " << o.lipschitz;
+    if (o.fixed_gamma > 0.0) msg << " and gamma1 = " << o.fixed_gamma;
+    msg << " (strictness margin " << o.margin << ", scaled P <= " << o.p_bound
+        << " I); the Lipschitz constant is too large for this model (try a smaller "
+           "observer.lipschitz) ["
+        << sol.message << "]";
+    d->message = msg.str();
+    return;
+  }
+  if (!d->ok()) {
+    d->message = head + sol.message;
+    return;
+  }
+
+  // back to the paper's variables, and the gain
+  const SquareOf<N> P_s = symmetric_from(sol.v, 0, N);
+  d->P = P_s / s;
+  d->Y = matrix_from(sol.v, kY, N, 2) / s;
+  d->epsilon = sol.v[kEps] / s;
+  d->gamma = gamma_free ? sol.v[kEps + 1] * s : o.fixed_gamma;
+  *gain = d->P.ldlt().solve(d->Y);
+  d->p_bound_active = Eigen::SelfAdjointEigenSolver<SquareOf<N>>(P_s).eigenvalues().maxCoeff() >=
+                      o.p_bound * (1 - 1e-3);
+
+  // independent check of the unscaled LMI, then the error figures
+  d->lmi_max_eigenvalue = equilibrated_max_eigenvalue(lmi(d->P, d->Y, d->epsilon, d->gamma, false));
+  const ErrorFigures f = figures(*gain);
+  d->spectral_radius = f.spectral_radius;
+  d->hinf_norm = f.hinf_norm;
+  if (!(d->lmi_max_eigenvalue < 0.0) || !gain->allFinite() || !(d->spectral_radius < 1.0)) {
+    std::ostringstream msg;
+    msg << head << "the solver's answer fails the check of " << lmi_name << " (largest eigenvalue "
+        << d->lmi_max_eigenvalue << ", spectral radius " << d->spectral_radius << ")";
+    d->status = LmiDesignStatus::kInaccurate;
+    d->message = msg.str();
+    return;
+  }
+  if (d->p_bound_active)
+    d->message = head + "the normalization bound on P is active; " + bound_note;
 }
 
 }  // namespace
@@ -355,147 +440,42 @@ RosoDesign design_roso(const DiveModel& model, const LmiDesignOptions& options) 
 
 RosoDesign design_roso(const DiveModel& model, const Matrix4& T, const LmiDesignOptions& o) {
   RosoDesign d;
-  d.lipschitz = o.lipschitz;
-  RosoPartition part;
-  try {
+  RosoPartition part, scaled;
+  auto prepare = [&] {
     part = partition_model(model, T);
-  } catch (const std::exception& e) {
-    d.status = LmiDesignStatus::kInvalidInput;
-    d.message = std::string("ROSO: ") + e.what();
-    return d;
-  }
-  if (const std::string err = check_options(o); !err.empty()) {
-    d.status = LmiDesignStatus::kInvalidInput;
-    d.message = "ROSO: " + err;
-    return d;
-  }
-
-  // the scaled problem: D / s
-  const double s = disturbance_scale(T * model.D);
-  RosoPartition scaled = part;
-  scaled.D1 /= s;
-  scaled.D2 /= s;
-  const bool gamma_free = (o.fixed_gamma == 0.0);
-  const double gamma_s_fixed = o.fixed_gamma / s;
-
-  // variables: P (3, upper triangle), Y (4, column major), eps, [gamma]
-  const DesignLayout layout{gamma_free ? 9 : 8, 7, gamma_free ? 8 : -1};
-  auto P_at = [](const VectorXd& v) -> MatrixXd { return symmetric_from(v, 0, 2); };
-  auto lmi_at = [&](const VectorXd& v) -> MatrixXd {
-    const Matrix2 P = symmetric_from(v, 0, 2);
-    const Matrix2 Y = matrix_from(v, 3, 2, 2);
-    return roso_lmi_matrix(scaled, P, Y, v[7], gamma_free ? v[8] : gamma_s_fixed, o.lipschitz);
+    const double s = disturbance_scale(T * model.D);  // the scaled problem: D / s
+    scaled = part;
+    scaled.D1 /= s;
+    scaled.D2 /= s;
+    return s;
   };
-  const ScaledSolution sol = solve_design(lmi_at, P_at, layout, o);
-  d.status = sol.status;
-  if (sol.status == LmiDesignStatus::kInfeasible) {
-    d.message = infeasible_message("ROSO", o) + " [" + sol.message + "]";
-    return d;
-  }
-  if (!d.ok()) {
-    d.message = "ROSO: " + sol.message;
-    return d;
-  }
-
-  // back to the paper's variables, and the gain
-  const Matrix2 P_s = symmetric_from(sol.v, 0, 2);
-  d.P = P_s / s;
-  d.Y = matrix_from(sol.v, 3, 2, 2) / s;
-  d.epsilon = sol.v[7] / s;
-  d.gamma = gamma_free ? sol.v[8] * s : o.fixed_gamma;
-  d.G = d.P.ldlt().solve(d.Y);
-  d.p_bound_active = Eigen::SelfAdjointEigenSolver<Matrix2>(P_s).eigenvalues().maxCoeff() >=
-                     o.p_bound * (1 - 1e-3);
-
-  // independent check of the unscaled LMI (5), then the error figures
-  d.lmi_max_eigenvalue =
-      equilibrated_max_eigenvalue(roso_lmi_matrix(part, d.P, d.Y, d.epsilon, d.gamma, o.lipschitz));
-  const ErrorFigures f = roso_error_figures(part, d.G);
-  d.spectral_radius = f.spectral_radius;
-  d.hinf_norm = f.hinf_norm;
-  if (!(d.lmi_max_eigenvalue < 0.0) || !d.G.allFinite() || !(d.spectral_radius < 1.0)) {
-    std::ostringstream msg;
-    msg << "ROSO: the solver's answer fails the check of LMI (5) (largest eigenvalue "
-        << d.lmi_max_eigenvalue << ", spectral radius " << d.spectral_radius << ")";
-    d.status = LmiDesignStatus::kInaccurate;
-    d.message = msg.str();
-    return d;
-  }
-  if (d.p_bound_active) {
-    d.message =
-        "ROSO: the normalization bound on P is active; gamma1 has no attained minimum for this "
-        "model (the disturbance can be cancelled by G D2 = D1) and reflects the bound";
-  }
+  auto lmi = [&](const Matrix2& P, const Matrix2& Y, double eps, double gamma, bool is_scaled) {
+    return roso_lmi_matrix(is_scaled ? scaled : part, P, Y, eps, gamma, o.lipschitz);
+  };
+  auto figures = [&](const Matrix2& G) { return roso_error_figures(part, G); };
+  design_gain<2, RosoDesign>(
+      "ROSO", prepare, o, lmi, figures, "LMI (5)",
+      "gamma1 has no attained minimum for this model (the disturbance can be "
+      "cancelled by G D2 = D1) and reflects the bound",
+      &d, &d.G);
   return d;
 }
 
 FosoDesign design_foso(const DiveModel& model, const LmiDesignOptions& o) {
   FosoDesign d;
-  d.lipschitz = o.lipschitz;
-  if (!model_is_finite(model)) {
-    d.status = LmiDesignStatus::kInvalidInput;
-    d.message = "FOSO: the model has a non-finite entry";
-    return d;
-  }
-  if (const std::string err = check_options(o); !err.empty()) {
-    d.status = LmiDesignStatus::kInvalidInput;
-    d.message = "FOSO: " + err;
-    return d;
-  }
-
-  // the scaled problem: D / s
-  const double s = disturbance_scale(model.D);
   DiveModel scaled = model;
-  scaled.D /= s;
-  const bool gamma_free = (o.fixed_gamma == 0.0);
-  const double gamma_s_fixed = o.fixed_gamma / s;
-
-  // variables: P (10, upper triangle), Y (8, column major), eps, [gamma]
-  const DesignLayout layout{gamma_free ? 20 : 19, 18, gamma_free ? 19 : -1};
-  auto P_at = [](const VectorXd& v) -> MatrixXd { return symmetric_from(v, 0, 4); };
-  auto lmi_at = [&](const VectorXd& v) -> MatrixXd {
-    const Matrix4 P = symmetric_from(v, 0, 4);
-    const Matrix42 Y = matrix_from(v, 10, 4, 2);
-    return foso_lmi_matrix(scaled, P, Y, v[18], gamma_free ? v[19] : gamma_s_fixed, o.lipschitz);
+  auto prepare = [&] {
+    if (!model_is_finite(model)) throw std::invalid_argument("the model has a non-finite entry");
+    const double s = disturbance_scale(model.D);  // the scaled problem: D / s
+    scaled.D /= s;
+    return s;
   };
-  const ScaledSolution sol = solve_design(lmi_at, P_at, layout, o);
-  d.status = sol.status;
-  if (sol.status == LmiDesignStatus::kInfeasible) {
-    d.message = infeasible_message("FOSO", o) + " [" + sol.message + "]";
-    return d;
-  }
-  if (!d.ok()) {
-    d.message = "FOSO: " + sol.message;
-    return d;
-  }
-
-  // back to the paper's variables, and the gain
-  const Matrix4 P_s = symmetric_from(sol.v, 0, 4);
-  d.P = P_s / s;
-  d.Y = matrix_from(sol.v, 10, 4, 2) / s;
-  d.epsilon = sol.v[18] / s;
-  d.gamma = gamma_free ? sol.v[19] * s : o.fixed_gamma;
-  d.L = d.P.ldlt().solve(d.Y);
-  d.p_bound_active = Eigen::SelfAdjointEigenSolver<Matrix4>(P_s).eigenvalues().maxCoeff() >=
-                     o.p_bound * (1 - 1e-3);
-
-  // independent check of the unscaled LMI, then the error figures
-  d.lmi_max_eigenvalue = equilibrated_max_eigenvalue(
-      foso_lmi_matrix(model, d.P, d.Y, d.epsilon, d.gamma, o.lipschitz));
-  const ErrorFigures f = foso_error_figures(model, d.L);
-  d.spectral_radius = f.spectral_radius;
-  d.hinf_norm = f.hinf_norm;
-  if (!(d.lmi_max_eigenvalue < 0.0) || !d.L.allFinite() || !(d.spectral_radius < 1.0)) {
-    std::ostringstream msg;
-    msg << "FOSO: the solver's answer fails the check of the full-order LMI (largest eigenvalue "
-        << d.lmi_max_eigenvalue << ", spectral radius " << d.spectral_radius << ")";
-    d.status = LmiDesignStatus::kInaccurate;
-    d.message = msg.str();
-    return d;
-  }
-  if (d.p_bound_active) {
-    d.message = "FOSO: the normalization bound on P is active; gamma1 reflects the bound";
-  }
+  auto lmi = [&](const Matrix4& P, const Matrix42& Y, double eps, double gamma, bool is_scaled) {
+    return foso_lmi_matrix(is_scaled ? scaled : model, P, Y, eps, gamma, o.lipschitz);
+  };
+  auto figures = [&](const Matrix42& L) { return foso_error_figures(model, L); };
+  design_gain<4, FosoDesign>("FOSO", prepare, o, lmi, figures, "the full-order LMI",
+                             "gamma1 reflects the bound", &d, &d.L);
   return d;
 }
 

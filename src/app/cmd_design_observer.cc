@@ -30,29 +30,21 @@ json number(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
-template <typename M>
-json rows(const M& m) {
-  json out = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(number(m(i, j)));
-    out.push_back(row);
-  }
-  return out;
-}
-
-// The figures both designs share; numbers only when the design succeeded.
-template <typename Design>
-void add_figures(json& j, const Design& d) {
+// A design's figures and its gain; numbers only when the design succeeded.
+template <typename Design, typename Gain>
+json design_json(const Design& d, const char* gain_name, const Gain& gain) {
+  json j = json::object();
   const bool ok = d.ok();
-  j["P"] = ok ? rows(d.P) : json(nullptr);
-  j["Y"] = ok ? rows(d.Y) : json(nullptr);
+  j["P"] = ok ? matrix_json(d.P) : json(nullptr);
+  j["Y"] = ok ? matrix_json(d.Y) : json(nullptr);
   j["epsilon"] = ok ? number(d.epsilon) : json(nullptr);
   j["gamma"] = ok ? number(d.gamma) : json(nullptr);
   j["lipschitz"] = number(d.lipschitz);
   j["spectral_radius"] = ok ? number(d.spectral_radius) : json(nullptr);
   j["hinf_norm"] = ok ? number(d.hinf_norm) : json(nullptr);
   j["status"] = lmi_design_status_name(d.status);
+  j[gain_name] = ok ? matrix_json(gain) : json(nullptr);
+  return j;
 }
 
 template <typename M>
@@ -65,8 +57,9 @@ void print_matrix(const char* name, const M& m) {
   }
 }
 
-template <typename Design>
-void print_scalars(const Design& d) {
+template <typename Design, typename Gain>
+void print_design(const char* title, const Design& d, const char* gain_name, const Gain& gain) {
+  std::printf("%s\n", title);
   std::printf("  status %s", lmi_design_status_name(d.status));
   if (d.p_bound_active) std::printf(" (at the P normalization bound)");
   std::printf("\n  Lg = %g\n", d.lipschitz);
@@ -75,6 +68,9 @@ void print_scalars(const Design& d) {
   std::printf("  spectral radius of the error dynamics = %.6f\n", d.spectral_radius);
   std::printf("  H-infinity norm, w to e = %.6g\n", d.hinf_norm);
   std::printf("  largest eigenvalue of the equilibrated LMI = %.3g\n", d.lmi_max_eigenvalue);
+  print_matrix("P", d.P);
+  print_matrix("Y", d.Y);
+  print_matrix(gain_name, gain);
 }
 
 int design_observer_command(const DesignObserverArgs& a) {
@@ -94,34 +90,17 @@ int design_observer_command(const DesignObserverArgs& a) {
 
   if (a.json) {
     json out;
-    out["roso"] = json::object();
-    add_figures(out["roso"], roso);
-    out["roso"]["G"] = roso.ok() ? rows(roso.G) : json(nullptr);
-    out["foso"] = json::object();
-    add_figures(out["foso"], foso);
-    out["foso"]["L"] = foso.ok() ? rows(foso.L) : json(nullptr);
-    out["paper"] = {{"G", rows(paper_G)},
+    out["roso"] = design_json(roso, "G", roso.G);
+    out["foso"] = design_json(foso, "L", foso.L);
+    out["paper"] = {{"G", matrix_json(paper_G)},
                     {"spectral_radius", number(paper.spectral_radius)},
                     {"hinf_norm", number(paper.hinf_norm)}};
     std::printf("%s\n", out.dump(2).c_str());
   } else {
     std::printf("Observer designs for the paper's model (T = I4), LMI of Theorem 1 by CSDP\n\n");
-    std::printf("ROSO, reduced order (LMI 5, min gamma1)\n");
-    print_scalars(roso);
-    if (roso.ok()) {
-      print_matrix("P", roso.P);
-      print_matrix("Y", roso.Y);
-      print_matrix("G = P^-1 Y", roso.G);
-    }
+    print_design("ROSO, reduced order (LMI 5, min gamma1)", roso, "G = P^-1 Y", roso.G);
     if (!roso.message.empty()) std::printf("  note: %s\n", roso.message.c_str());
-
-    std::printf("\nFOSO, full order (analogous LMI, min gamma1)\n");
-    print_scalars(foso);
-    if (foso.ok()) {
-      print_matrix("P", foso.P);
-      print_matrix("Y", foso.Y);
-      print_matrix("L = P^-1 Y", foso.L);
-    }
+    print_design("\nFOSO, full order (analogous LMI, min gamma1)", foso, "L = P^-1 Y", foso.L);
     if (!foso.message.empty()) std::printf("  note: %s\n", foso.message.c_str());
 
     // the printed numbers: the gain, and the printed certificate
@@ -146,16 +125,9 @@ int design_observer_command(const DesignObserverArgs& a) {
   }
 
   // a failed design is a failed command
-  int rc = 0;
-  if (!roso.ok()) {
-    std::fprintf(stderr, "auvdive design-observer: %s\n", roso.message.c_str());
-    rc = 1;
-  }
-  if (!foso.ok()) {
-    std::fprintf(stderr, "auvdive design-observer: %s\n", foso.message.c_str());
-    rc = 1;
-  }
-  return rc;
+  if (!roso.ok()) std::fprintf(stderr, "auvdive design-observer: %s\n", roso.message.c_str());
+  if (!foso.ok()) std::fprintf(stderr, "auvdive design-observer: %s\n", foso.message.c_str());
+  return roso.ok() && foso.ok() ? 0 : 1;
 }
 
 void register_design_observer(CLI::App& app, int* exit_code) {

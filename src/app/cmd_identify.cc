@@ -13,6 +13,19 @@
 #include "src/plant/paper_model.h"
 
 namespace auvdive::app {
+
+nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int j = 0; j < m.cols(); ++j) {
+      row.push_back(std::isfinite(m(i, j)) ? nlohmann::json(m(i, j)) : nlohmann::json(nullptr));
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 namespace {
 
 struct IdentifyArgs {
@@ -21,22 +34,6 @@ struct IdentifyArgs {
   double speed = kPaperSpeedText;
   double depth = 3.5;
 };
-
-nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int i = 0; i < m.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int j = 0; j < m.cols(); ++j) {
-      if (std::isfinite(m(i, j))) {
-        row.push_back(m(i, j));
-      } else {
-        row.push_back(nullptr);
-      }
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 void print_matrix(const char* title, const Eigen::MatrixXd& m, const char* fmt) {
   std::printf("%s\n", title);

@@ -11,6 +11,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,9 @@ std::vector<RegisterFn> registered_commands();
 
 // "1280x720" into width and height; false on anything else.
 bool parse_size(const std::string& text, int* width, int* height);
+
+// A matrix as JSON rows, null for a non-finite entry.
+nlohmann::json matrix_json(const Eigen::MatrixXd& m);
 
 // Adds the repeatable `--set key.path=value` option to a subcommand.
 void add_set_option(CLI::App* cmd, std::vector<std::string>* sets);
