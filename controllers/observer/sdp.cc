@@ -1,6 +1,7 @@
 #include "controllers/observer/sdp.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
@@ -24,6 +25,18 @@ bool is_symmetric(const Eigen::MatrixXd& m) {
   return ((m - m.transpose()).cwiseAbs().maxCoeff() <= 1e-10 * scale);
 }
 
+// Frees a list of CSDP's sparse blocks.
+void free_sparse_blocks(sparseblock* p) {
+  while (p != nullptr) {
+    sparseblock* next = p->next;
+    std::free(p->entries);
+    std::free(p->iindices);
+    std::free(p->jindices);
+    std::free(p);
+    p = next;
+  }
+}
+
 // Every pointer CSDP needs, freed in one place whatever happens.
 struct CsdpProblem {
   int n = 0;
@@ -36,17 +49,7 @@ struct CsdpProblem {
 
   ~CsdpProblem() {
     if (constraints != nullptr) {
-      for (int i = 1; i <= k; ++i) {
-        sparseblock* p = constraints[i].blocks;
-        while (p != nullptr) {
-          sparseblock* next = p->next;
-          std::free(p->entries);
-          std::free(p->iindices);
-          std::free(p->jindices);
-          std::free(p);
-          p = next;
-        }
-      }
+      for (int i = 1; i <= k; ++i) free_sparse_blocks(constraints[i].blocks);
       std::free(constraints);
     }
     if (X.blocks != nullptr) free_mat(X);
@@ -79,53 +82,38 @@ struct CsdpWorkspace {
     }
     return byblocks != nullptr;
   }
+  // the blocks stored in full, and the packed ones
+  std::array<blockmatrix*, 6> full() { return {&work1, &work2, &work3, &Zi, &dZ, &dX}; }
+  std::array<blockmatrix*, 4> packed() { return {&bestx, &bestz, &cholxinv, &cholzinv}; }
   ~CsdpWorkspace() {
-    for (blockmatrix* m : {&work1, &work2, &work3, &Zi, &dZ, &dX}) {
+    for (blockmatrix* m : full()) {
       if (m->blocks != nullptr) free_mat(*m);
     }
-    for (blockmatrix* m : {&bestx, &bestz, &cholxinv, &cholzinv}) {
+    for (blockmatrix* m : packed()) {
       if (m->blocks != nullptr) free_mat_packed(*m);
     }
     for (double* p : vectors) std::free(p);
     std::free(byblocks);
-    sparseblock* p = fill.blocks;
-    while (p != nullptr) {
-      sparseblock* next = p->next;
-      std::free(p->entries);
-      std::free(p->iindices);
-      std::free(p->jindices);
-      std::free(p);
-      p = next;
-    }
+    free_sparse_blocks(fill.blocks);
   }
 };
 
+// The meanings of sdp()'s return codes 0..10.
 const char* csdp_code_meaning(int code) {
-  switch (code) {
-    case 0:
-      return "solved";
-    case 1:
-      return "primal infeasible (the objective is unbounded below)";
-    case 2:
-      return "dual infeasible (the LMIs have no solution)";
-    case 3:
-      return "solved only to reduced accuracy";
-    case 4:
-      return "maximum iterations reached";
-    case 5:
-      return "stuck at the edge of primal feasibility";
-    case 6:
-      return "stuck at the edge of dual feasibility";
-    case 7:
-      return "lack of progress";
-    case 8:
-      return "X, Z or O was singular";
-    case 9:
-      return "NaN or Inf values detected";
-    case 10:
-      return "stopped by a signal";
-  }
-  return "unknown return code";
+  static const char* const kMeanings[] = {
+      "solved",
+      "primal infeasible (the objective is unbounded below)",
+      "dual infeasible (the LMIs have no solution)",
+      "solved only to reduced accuracy",
+      "maximum iterations reached",
+      "stuck at the edge of primal feasibility",
+      "stuck at the edge of dual feasibility",
+      "lack of progress",
+      "X, Z or O was singular",
+      "NaN or Inf values detected",
+      "stopped by a signal",
+  };
+  return code >= 0 && code <= 10 ? kMeanings[code] : "unknown return code";
 }
 
 std::mutex& csdp_mutex() {
@@ -152,15 +140,14 @@ const char* sdp_status_name(SdpStatus s) {
 }
 
 std::string validate_lmi_program(const LmiProgram& p) {
-  std::ostringstream err;
+  using std::to_string;
   if (p.num_variables < 1 || p.num_variables > kMaxVariables) {
-    err << "an LMI program needs 1.." << kMaxVariables << " variables, got " << p.num_variables;
-    return err.str();
+    return "an LMI program needs 1.." + to_string(kMaxVariables) + " variables, got " +
+           to_string(p.num_variables);
   }
   if (p.objective.size() != p.num_variables) {
-    err << "the objective has " << p.objective.size() << " entries for " << p.num_variables
-        << " variables";
-    return err.str();
+    return "the objective has " + to_string(p.objective.size()) + " entries for " +
+           to_string(p.num_variables) + " variables";
   }
   if (!p.objective.allFinite()) return "the objective has a non-finite entry";
   if (p.blocks.empty()) return "an LMI program needs at least one block";
@@ -170,50 +157,35 @@ std::string validate_lmi_program(const LmiProgram& p) {
   for (std::size_t b = 0; b < p.blocks.size(); ++b) {
     const LmiBlock& blk = p.blocks[b];
     const Eigen::Index s = blk.constant.rows();
+    const std::string at = "block " + to_string(b) + ": ";
     if (s < 1 || blk.constant.cols() != s) {
-      err << "block " << b << ": the constant matrix is " << blk.constant.rows() << "x"
-          << blk.constant.cols() << ", expected square and non-empty";
-      return err.str();
+      return at + "the constant matrix is " + to_string(blk.constant.rows()) + "x" +
+             to_string(blk.constant.cols()) + ", expected square and non-empty";
     }
     total += s;
-    if (!blk.constant.allFinite()) {
-      err << "block " << b << ": the constant matrix has a non-finite entry";
-      return err.str();
-    }
-    if (!is_symmetric(blk.constant)) {
-      err << "block " << b << ": the constant matrix is not symmetric";
-      return err.str();
-    }
+    if (!blk.constant.allFinite()) return at + "the constant matrix has a non-finite entry";
+    if (!is_symmetric(blk.constant)) return at + "the constant matrix is not symmetric";
     for (const auto& [var, F] : blk.terms) {
       if (var < 0 || var >= p.num_variables) {
-        err << "block " << b << ": variable index " << var << " is out of range";
-        return err.str();
+        return at + "variable index " + to_string(var) + " is out of range";
       }
+      const std::string matrix = at + "the matrix of variable " + to_string(var);
       if (F.rows() != s || F.cols() != s) {
-        err << "block " << b << ": the matrix of variable " << var << " is " << F.rows() << "x"
-            << F.cols() << ", expected " << s << "x" << s;
-        return err.str();
+        return matrix + " is " + to_string(F.rows()) + "x" + to_string(F.cols()) + ", expected " +
+               to_string(s) + "x" + to_string(s);
       }
-      if (!F.allFinite()) {
-        err << "block " << b << ": the matrix of variable " << var << " has a non-finite entry";
-        return err.str();
-      }
-      if (!is_symmetric(F)) {
-        err << "block " << b << ": the matrix of variable " << var << " is not symmetric";
-        return err.str();
-      }
+      if (!F.allFinite()) return matrix + " has a non-finite entry";
+      if (!is_symmetric(F)) return matrix + " is not symmetric";
       if ((F.array() != 0.0).any()) used[var] = true;
     }
   }
   if (total > kMaxTotalSize) {
-    err << "the blocks add up to " << total << " rows, more than " << kMaxTotalSize;
-    return err.str();
+    return "the blocks add up to " + to_string(total) + " rows, more than " +
+           to_string(kMaxTotalSize);
   }
   for (int i = 0; i < p.num_variables; ++i) {
-    if (!used[i]) {
-      err << "variable " << i << " appears in no block (CSDP rejects empty constraints)";
-      return err.str();
-    }
+    if (!used[i])
+      return "variable " + to_string(i) + " appears in no block (CSDP rejects empty constraints)";
   }
   return "";
 }
@@ -230,6 +202,11 @@ SdpSolution solve_lmi_program(const LmiProgram& prog, const SdpSettings& setting
     out.status = SdpStatus::kInvalidInput;
     return out;
   }
+  auto inaccurate = [&out](const char* why) {
+    out.status = SdpStatus::kInaccurate;
+    out.message = why;
+    return out;
+  };
 
   // the program in CSDP's structures: C = F0, A_i = -F_i, a = c
   CsdpProblem pr;
@@ -239,11 +216,8 @@ SdpSolution solve_lmi_program(const LmiProgram& prog, const SdpSettings& setting
   pr.C.blocks = static_cast<blockrec*>(std::calloc(nb + 1, sizeof(blockrec)));
   pr.a = static_cast<double*>(std::calloc(pr.k + 1, sizeof(double)));
   pr.constraints = static_cast<constraintmatrix*>(std::calloc(pr.k + 1, sizeof(constraintmatrix)));
-  if (pr.C.blocks == nullptr || pr.a == nullptr || pr.constraints == nullptr) {
-    out.status = SdpStatus::kInaccurate;
-    out.message = "out of memory building the SDP";
-    return out;
-  }
+  if (pr.C.blocks == nullptr || pr.a == nullptr || pr.constraints == nullptr)
+    return inaccurate("out of memory building the SDP");
   for (int i = 0; i < pr.k; ++i) pr.a[i + 1] = prog.objective[i];
 
   // constant blocks, written from the upper triangle so they are exactly symmetric
@@ -257,11 +231,7 @@ SdpSolution solve_lmi_program(const LmiProgram& prog, const SdpSettings& setting
     rec.blocksize = s;
     rec.data.mat =
         static_cast<double*>(std::calloc(static_cast<std::size_t>(s) * s, sizeof(double)));
-    if (rec.data.mat == nullptr) {
-      out.status = SdpStatus::kInaccurate;
-      out.message = "out of memory building the SDP";
-      return out;
-    }
+    if (rec.data.mat == nullptr) return inaccurate("out of memory building the SDP");
     for (int j = 1; j <= s; ++j) {
       for (int i = 1; i <= j; ++i) {
         const double v = F0(i - 1, j - 1);
@@ -290,21 +260,14 @@ SdpSolution solve_lmi_program(const LmiProgram& prog, const SdpSettings& setting
       }
       if (count == 0) continue;
       auto* p = static_cast<sparseblock*>(std::calloc(1, sizeof(sparseblock)));
-      if (p == nullptr) {
-        out.status = SdpStatus::kInaccurate;
-        out.message = "out of memory building the SDP";
-        return out;
-      }
+      if (p == nullptr) return inaccurate("out of memory building the SDP");
       *tail = p;
       tail = &p->next;
       p->entries = static_cast<double*>(std::calloc(count + 1, sizeof(double)));
       p->iindices = static_cast<int*>(std::calloc(count + 1, sizeof(int)));
       p->jindices = static_cast<int*>(std::calloc(count + 1, sizeof(int)));
-      if (p->entries == nullptr || p->iindices == nullptr || p->jindices == nullptr) {
-        out.status = SdpStatus::kInaccurate;
-        out.message = "out of memory building the SDP";
-        return out;
-      }
+      if (p->entries == nullptr || p->iindices == nullptr || p->jindices == nullptr)
+        return inaccurate("out of memory building the SDP");
       p->blocknum = b + 1;
       p->blocksize = s;
       p->constraintnum = var + 1;
@@ -329,32 +292,16 @@ SdpSolution solve_lmi_program(const LmiProgram& prog, const SdpSettings& setting
 
   // workspace, cross links by block, fill structure, sorted entries
   CsdpWorkspace ws;
-  alloc_mat(pr.C, &ws.work1);
-  alloc_mat(pr.C, &ws.work2);
-  alloc_mat(pr.C, &ws.work3);
-  alloc_mat_packed(pr.C, &ws.bestx);
-  alloc_mat_packed(pr.C, &ws.bestz);
-  alloc_mat_packed(pr.C, &ws.cholxinv);
-  alloc_mat_packed(pr.C, &ws.cholzinv);
-  alloc_mat(pr.C, &ws.Zi);
-  alloc_mat(pr.C, &ws.dZ);
-  alloc_mat(pr.C, &ws.dX);
+  for (blockmatrix* m : ws.full()) alloc_mat(pr.C, m);
+  for (blockmatrix* m : ws.packed()) alloc_mat_packed(pr.C, m);
   const std::size_t nk = static_cast<std::size_t>(std::max(pr.n, pr.k)) + 1;
   for (double*& w : ws.workvec) w = ws.vec(nk);
   ws.diagO = ws.vec(nk);
-  ws.besty = ws.vec(pr.k + 1);
-  ws.rhs = ws.vec(pr.k + 1);
-  ws.dy = ws.vec(pr.k + 1);
-  ws.dy1 = ws.vec(pr.k + 1);
-  ws.Fp = ws.vec(pr.k + 1);
+  for (double** v : {&ws.besty, &ws.rhs, &ws.dy, &ws.dy1, &ws.Fp}) *v = ws.vec(pr.k + 1);
   const std::size_t ldam = (pr.k % 2 == 0) ? pr.k + 1 : pr.k;
   ws.O = ws.vec(ldam * ldam);
   ws.byblocks = static_cast<sparseblock**>(std::calloc(nb + 1, sizeof(sparseblock*)));
-  if (!ws.allocated()) {
-    out.status = SdpStatus::kInaccurate;
-    out.message = "out of memory allocating the CSDP workspace";
-    return out;
-  }
+  if (!ws.allocated()) return inaccurate("out of memory allocating the CSDP workspace");
   std::vector<sparseblock*> last_in_block(nb + 1, nullptr);
   for (int i = 1; i <= pr.k; ++i) {
     for (sparseblock* p = pr.constraints[i].blocks; p != nullptr; p = p->next) {
@@ -373,11 +320,8 @@ SdpSolution solve_lmi_program(const LmiProgram& prog, const SdpSettings& setting
   // CSDP's default starting point and its documented default parameters,
   // set here rather than read from param.csdp
   initsoln(pr.n, pr.k, pr.C, pr.a, pr.constraints, &pr.X, &pr.y, &pr.Z);
-  if (pr.y == nullptr || pr.X.blocks == nullptr || pr.Z.blocks == nullptr) {
-    out.status = SdpStatus::kInaccurate;
-    out.message = "out of memory building the CSDP starting point";
-    return out;
-  }
+  if (pr.y == nullptr || pr.X.blocks == nullptr || pr.Z.blocks == nullptr)
+    return inaccurate("out of memory building the CSDP starting point");
   paramstruc params;
   params.axtol = settings.axtol;
   params.atytol = settings.atytol;
@@ -408,20 +352,10 @@ SdpSolution solve_lmi_program(const LmiProgram& prog, const SdpSettings& setting
   // only a clean solve gives numbers
   std::ostringstream msg;
   msg << "CSDP returned " << ret << " (" << csdp_code_meaning(ret) << ")";
-  switch (ret) {
-    case 0:
-      out.status = SdpStatus::kSolved;
-      break;
-    case 1:
-      out.status = SdpStatus::kUnbounded;
-      break;
-    case 2:
-      out.status = SdpStatus::kInfeasible;
-      break;
-    default:
-      out.status = SdpStatus::kInaccurate;
-      break;
-  }
+  out.status = ret == 0   ? SdpStatus::kSolved
+               : ret == 1 ? SdpStatus::kUnbounded
+               : ret == 2 ? SdpStatus::kInfeasible
+                          : SdpStatus::kInaccurate;
   if (out.status != SdpStatus::kSolved) {
     out.message = msg.str();
     return out;
@@ -429,10 +363,8 @@ SdpSolution solve_lmi_program(const LmiProgram& prog, const SdpSettings& setting
   out.y.resize(pr.k);
   for (int i = 0; i < pr.k; ++i) out.y[i] = pr.y[i + 1];
   if (!out.y.allFinite()) {
-    out.status = SdpStatus::kInaccurate;
-    out.message = "CSDP returned non-finite variables";
     out.y.resize(0);
-    return out;
+    return inaccurate("CSDP returned non-finite variables");
   }
   out.objective = prog.objective.dot(out.y);
   return out;
