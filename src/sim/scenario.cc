@@ -81,6 +81,10 @@ Field flag(std::string path, std::function<void*(Scenario&)> ref) {
 Field json(std::string path, std::function<void*(Scenario&)> ref) {
   return Field{std::move(path), Kind::kJson, std::move(ref), -kInf, kInf, false, {}, 1.0, ""};
 }
+// A depth [m] in [lo, hi], or a list of [time, depth] points.
+Field depth_points(std::string path, std::function<void*(Scenario&)> ref, double lo, double hi) {
+  return Field{std::move(path), Kind::kDepthRef, std::move(ref), lo, hi, false, {}, 1.0, "m"};
+}
 Field seed(std::string path, std::function<void*(Scenario&)> ref) {
   return Field{std::move(path), Kind::kInt64, std::move(ref), 0, 9.0e15, false, {}, 1.0, ""};
 }
@@ -168,15 +172,7 @@ const std::vector<Field>& schema() {
            90, "deg"),
       flag("observer.compare", AUVDIVE_REF(observer.compare)),
 
-      Field{"reference.depth",
-            Kind::kDepthRef,
-            AUVDIVE_REF(reference.depth),
-            -100,
-            1000,
-            false,
-            {},
-            1.0,
-            "m"},
+      depth_points("reference.depth", AUVDIVE_REF(reference.depth), -100, 1000),
       real("reference.pitch_deg", AUVDIVE_REF(reference.pitch), -90, 90, "deg"),
 
       real("constraints.bow_limit_deg", AUVDIVE_REF(constraints.actuator.bow_limit), 0, 90, "deg",
@@ -267,18 +263,6 @@ bool in_range(const Field& f, double v) {
   return v <= f.max;
 }
 
-double read_number(const YAML::Node& n, bool* ok) {
-  *ok = false;
-  if (!n.IsScalar()) return 0;
-  const std::string& s = n.Scalar();
-  if (s.empty()) return 0;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0') return 0;
-  *ok = true;
-  return v;
-}
-
 // A plain YAML scalar as JSON: a number, boolean or null if it reads as
 // one, else a string.
 nlohmann::json plain_scalar_json(const std::string& v) {
@@ -339,18 +323,18 @@ YAML::Node json_to_yaml(const nlohmann::json& j) {
 
 void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::string& source) {
   void* p = f.ref(s);
-  bool ok = false;
+  double v = 0;
   switch (f.kind) {
     case Kind::kDouble: {
-      const double v = read_number(n, &ok);
-      if (!ok || !in_range(f, v)) fail_expected(source, f.path, range_text(f, "a number"), n);
+      if (!read_number(n, &v) || !in_range(f, v)) {
+        fail_expected(source, f.path, range_text(f, "a number"), n);
+      }
       *static_cast<double*>(p) = v * f.scale;
       break;
     }
     case Kind::kInt:
     case Kind::kInt64: {
-      const double v = read_number(n, &ok);
-      if (!ok || v != std::floor(v) || !in_range(f, v)) {
+      if (!read_number(n, &v) || v != std::floor(v) || !in_range(f, v)) {
         fail_expected(source, f.path, range_text(f, "an integer"), n);
       }
       if (f.kind == Kind::kInt) {
@@ -375,17 +359,9 @@ void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::str
       f.set_choice(s, static_cast<int>(it - f.choices.begin()));
       break;
     }
-    case Kind::kBool: {
-      const std::string v = n.IsScalar() ? n.Scalar() : "";
-      if (v == "true" || v == "yes" || v == "on") {
-        *static_cast<bool*>(p) = true;
-      } else if (v == "false" || v == "no" || v == "off") {
-        *static_cast<bool*>(p) = false;
-      } else {
-        fail_expected(source, f.path, "true or false", n);
-      }
+    case Kind::kBool:
+      if (!read_bool(n, static_cast<bool*>(p))) fail_expected(source, f.path, "true or false", n);
       break;
-    }
     case Kind::kJson:
       if (!n.IsMap()) fail_expected(source, f.path, "a mapping", n);
       *static_cast<std::string*>(p) = yaml_to_json(n).dump();
@@ -393,8 +369,7 @@ void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::str
     case Kind::kDepthRef: {
       auto& pts = *static_cast<std::vector<std::pair<double, double>>*>(p);
       pts.clear();
-      const double v = read_number(n, &ok);
-      if (ok) {
+      if (read_number(n, &v)) {
         if (!in_range(f, v)) fail_expected(source, f.path, range_text(f, "a depth"), n);
         pts.push_back({0.0, v});
         break;
@@ -406,8 +381,8 @@ void read_field(const Field& f, const YAML::Node& n, Scenario& s, const std::str
         const std::string key = f.path + "[" + std::to_string(i) + "]";
         if (!pt.IsSequence() || pt.size() != 2)
           fail_expected(source, key, "a [time, depth] pair", pt);
-        bool ok_t = false, ok_d = false;
-        const double t = read_number(pt[0], &ok_t), d = read_number(pt[1], &ok_d);
+        double t = 0, d = 0;
+        const bool ok_t = read_number(pt[0], &t), ok_d = read_number(pt[1], &d);
         if (!ok_t || !std::isfinite(t) || t < 0) fail_expected(source, key, "a time >= 0 s", pt[0]);
         if (!ok_d || !in_range(f, d)) fail_expected(source, key, range_text(f, "a depth"), pt[1]);
         if (!pts.empty() && t <= pts.back().first) {
@@ -474,11 +449,7 @@ void walk(const YAML::Node& map, const std::string& prefix, Scenario& s, const s
         fail_expected(source, path, "a mapping of " + keys_under(path + "."), it->second);
       walk(it->second, path, s, source, overridden);
     } else {
-      std::ostringstream os;
-      os << source << ": " << path << ": unknown key";
-      if (it->first.Mark().line >= 0) os << " (line " << it->first.Mark().line + 1 << ")";
-      os << "; expected one of: " << keys_under(prefix.empty() ? "" : prefix + ".");
-      throw ScenarioError(os.str());
+      fail_unknown(source, path, it->first, keys_under(prefix.empty() ? "" : prefix + "."));
     }
   }
 }
@@ -577,10 +548,7 @@ void apply_override(YAML::Node& root, const Override& o, const std::string& sour
   if (!f) f = json_field_above(o.path);
   if (!f) throw ScenarioError(override_path_error(o.path));
   const YAML::Node value = parse_override_value(o);
-  std::vector<std::string> parts;
-  std::stringstream ss(o.path);
-  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-  set_yaml_path(root, parts, value, false,
+  set_yaml_path(root, split_key_path(o.path), value, false,
                 source + ": " + o.path + ": cannot set inside a non-mapping value");
 }
 
@@ -695,18 +663,6 @@ std::string scenario_to_yaml(const Scenario& s_in) {
   Scenario s = s_in;  // the accessors take a mutable reference
   YAML::Node root(YAML::NodeType::Map);
   for (const Field& f : schema()) {
-    std::vector<std::string> parts;
-    std::stringstream ss(f.path);
-    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-    std::vector<YAML::Node> chain{root};
-    for (size_t i = 0; i + 1 < parts.size(); ++i) {
-      YAML::Node next = chain.back()[parts[i]];
-      if (!next.IsDefined()) {
-        chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
-        next = chain.back()[parts[i]];
-      }
-      chain.push_back(next);
-    }
     YAML::Node leaf;
     void* p = f.ref(s);
     switch (f.kind) {
@@ -748,7 +704,7 @@ std::string scenario_to_yaml(const Scenario& s_in) {
         break;
       }
     }
-    chain.back()[parts.back()] = leaf;
+    set_yaml_path(root, split_key_path(f.path), leaf, false, f.path);
   }
   YAML::Emitter out;
   out << root;

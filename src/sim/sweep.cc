@@ -30,17 +30,6 @@ constexpr long kMaxRuns = 100000000;
 
 // ---- messages --------------------------------------------------------------
 
-[[noreturn]] void fail_unknown(const std::string& source, const std::string& key,
-                               const YAML::Node& key_node, const std::string& expected) {
-  std::ostringstream os;
-  os << source << ": " << key << ": unknown key";
-  if (key_node.IsDefined() && key_node.Mark().line >= 0) {
-    os << " (line " << key_node.Mark().line + 1 << ")";
-  }
-  os << "; expected one of: " << expected;
-  throw ScenarioError(os.str());
-}
-
 // The shortest decimal text that reads back as exactly v.
 std::string exact_text(double v) {
   char buf[64];
@@ -51,34 +40,15 @@ std::string exact_text(double v) {
   return buf;
 }
 
-bool read_number(const YAML::Node& n, double* out) {
-  if (!n.IsDefined() || !n.IsScalar()) return false;
-  const std::string& s = n.Scalar();
-  if (s.empty()) return false;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0' || !std::isfinite(v)) return false;
-  *out = v;
-  return true;
+// A number that is finite (every number of a sweep file is).
+bool read_finite(const YAML::Node& n, double* out) {
+  return read_number(n, out) && std::isfinite(*out);
 }
 
 double need_number(const YAML::Node& n, const std::string& source, const std::string& key) {
   double v = 0;
-  if (!read_number(n, &v)) fail_expected(source, key, "a number", n);
+  if (!read_finite(n, &v)) fail_expected(source, key, "a number", n);
   return v;
-}
-
-bool read_bool(const YAML::Node& n, bool* out) {
-  if (!n.IsDefined() || !n.IsScalar()) return false;
-  const std::string& v = n.Scalar();
-  if (v == "true" || v == "yes" || v == "on") {
-    *out = true;
-  } else if (v == "false" || v == "no" || v == "off") {
-    *out = false;
-  } else {
-    return false;
-  }
-  return true;
 }
 
 // A YAML value as one line of flow-style YAML (for --set and the record).
@@ -132,11 +102,9 @@ void apply_sweep_set(YAML::Node& root, const Override& o) {
       }
     }
     parts = {"parameters", key};
-    std::stringstream ss(inner);
-    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+    for (const std::string& p : split_key_path(inner)) parts.push_back(p);
   } else {
-    std::stringstream ss(o.path);
-    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+    parts = split_key_path(o.path);
   }
   set_yaml_path(root, parts, value, true, "--set " + o.path + ": cannot set inside a list");
 }
@@ -190,8 +158,8 @@ SweepParameter parse_parameter(const std::string& key, const YAML::Node& n,
     if (!(p.std > 0)) fail_expected(source, at + ".std", "a number > 0", body["std"]);
     if (body["clip"].IsDefined()) {
       const YAML::Node c = body["clip"];
-      if (!c.IsSequence() || c.size() != 2 || !read_number(c[0], &p.clip_min) ||
-          !read_number(c[1], &p.clip_max) || !(p.clip_min < p.clip_max)) {
+      if (!c.IsSequence() || c.size() != 2 || !read_finite(c[0], &p.clip_min) ||
+          !read_finite(c[1], &p.clip_max) || !(p.clip_min < p.clip_max)) {
         fail_expected(source, at + ".clip", "[min, max] with min < max", c);
       }
       p.clipped = true;
@@ -237,7 +205,7 @@ void parse_pass(const YAML::Node& n, const std::string& source, SweepPass* pass)
                           [&](const PassCriterionInfo& i) { return k == i.criterion; });
     if (c == table.end()) fail_unknown(source, at, it->first, known);
     double v = 0;
-    if (!read_number(it->second, &v) || v < 0)
+    if (!read_finite(it->second, &v) || v < 0)
       fail_expected(source, at, "a number >= 0", it->second);
     pass->limits.push_back(PassLimit{c->criterion, c->metric, v * c->scale, v});
   }
@@ -549,13 +517,13 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
 
   double v = 0;
   const YAML::Node runs = root["runs"];
-  if (!read_number(runs, &v) || v != std::floor(v) || v < 1 || v > kMaxRuns) {
+  if (!read_finite(runs, &v) || v != std::floor(v) || v < 1 || v > kMaxRuns) {
     fail_expected(source, "runs", "an integer in [1, 100000000] (draws per grid point)", runs);
   }
   sw.runs = static_cast<long>(v);
   if (root["seed"].IsDefined()) {
     const YAML::Node s = root["seed"];
-    if (!read_number(s, &v) || v != std::floor(v) || v < 0 || v > kMaxSeed) {
+    if (!read_finite(s, &v) || v != std::floor(v) || v < 0 || v > kMaxSeed) {
       fail_expected(source, "seed", "an integer in [0, 9e15]", s);
     }
     sw.seed = static_cast<std::uint64_t>(v);
@@ -612,11 +580,7 @@ Sweep parse_sweep(const std::string& yaml_text, const std::string& source,
     for (auto it = params.begin(); it != params.end(); ++it) {
       const std::string key = it->first.as<std::string>();
       if (!scenario_key_set().count(key)) {
-        std::ostringstream os;
-        os << source << ": parameters." << key << ": unknown scenario key";
-        if (it->first.Mark().line >= 0) os << " (line " << it->first.Mark().line + 1 << ")";
-        os << "; expected one of: " << similar_keys(key);
-        throw ScenarioError(os.str());
+        fail_unknown(source, "parameters." + key, it->first, similar_keys(key), "scenario key");
       }
       if (!seen.insert(key).second) {
         throw ScenarioError(source + ": parameters." + key + ": listed twice");
@@ -738,8 +702,7 @@ std::string reproduce_command(const Sweep& sw, const SweepRun& run) {
 
 double sweep_metric(const nlohmann::ordered_json& metrics, const std::string& path) {
   const nlohmann::ordered_json* node = &metrics;
-  std::stringstream ss(path);
-  for (std::string part; std::getline(ss, part, '.');) {
+  for (const std::string& part : split_key_path(path)) {
     if (!node->is_object()) return NAN;
     const auto it = node->find(part);
     if (it == node->end()) return NAN;

@@ -1,5 +1,6 @@
 #include "src/sim/yaml_input.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -60,6 +61,48 @@ void fail_expected(const std::string& source, const std::string& key, const std:
     os << " (line " << got.Mark().line + 1 << ")";
   }
   throw ScenarioError(os.str());
+}
+
+void fail_unknown(const std::string& source, const std::string& key, const YAML::Node& key_node,
+                  const std::string& expected, const std::string& what) {
+  std::ostringstream os;
+  os << source << ": " << key << ": unknown " << what;
+  if (key_node.IsDefined() && key_node.Mark().line >= 0) {
+    os << " (line " << key_node.Mark().line + 1 << ")";
+  }
+  os << "; expected one of: " << expected;
+  throw ScenarioError(os.str());
+}
+
+bool read_number(const YAML::Node& n, double* out) {
+  if (!n.IsDefined() || !n.IsScalar()) return false;
+  const std::string& s = n.Scalar();
+  if (s.empty()) return false;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0') return false;
+  *out = v;
+  return true;
+}
+
+bool read_bool(const YAML::Node& n, bool* out) {
+  if (!n.IsDefined() || !n.IsScalar()) return false;
+  const std::string& v = n.Scalar();
+  if (v == "true" || v == "yes" || v == "on") {
+    *out = true;
+  } else if (v == "false" || v == "no" || v == "off") {
+    *out = false;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::string> split_key_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  return parts;
 }
 
 YAML::Node parse_override_value(const Override& o) {

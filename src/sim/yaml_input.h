@@ -30,6 +30,20 @@ std::string describe_yaml(const YAML::Node& n);
 [[noreturn]] void fail_expected(const std::string& source, const std::string& key,
                                 const std::string& what, const YAML::Node& got);
 
+// Throws "<source>: <key>: unknown <what> (line N); expected one of:
+// <expected>", the line that of key_node when it has one.
+[[noreturn]] void fail_unknown(const std::string& source, const std::string& key,
+                               const YAML::Node& key_node, const std::string& expected,
+                               const std::string& what = "key");
+
+// A scalar that reads whole as a number (strtod: inf and nan too) into *out.
+bool read_number(const YAML::Node& n, double* out);
+// true/yes/on or false/no/off into *out.
+bool read_bool(const YAML::Node& n, bool* out);
+
+// The dot-separated names of a key path, as std::getline splits it.
+std::vector<std::string> split_key_path(const std::string& path);
+
 // The value of a --set override as YAML.
 YAML::Node parse_override_value(const Override& o);
 
