@@ -39,8 +39,6 @@ class ContactSheet {
   // std::runtime_error when the file cannot be written.
   void write(FrameRenderer& renderer, const std::string& path) const;
 
-  int tile_width() const { return tile_w_; }
-  int tile_height() const { return tile_h_; }
   const std::vector<int>& frames() const { return frames_; }
 
  private:

@@ -31,9 +31,4 @@ void OffscreenContext::make_current() {
   }
 }
 
-const char* OffscreenContext::renderer_name() const {
-  const GLubyte* s = glGetString(GL_RENDERER);
-  return s ? reinterpret_cast<const char*>(s) : "unknown";
-}
-
 }  // namespace auvdive::render

@@ -20,9 +20,6 @@ class OffscreenContext {
   // Makes the context current again (after another context was used).
   void make_current();
 
-  // The GL_RENDERER string (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)").
-  const char* renderer_name() const;
-
  private:
   void* context_ = nullptr;  // OSMesaContext
   std::vector<unsigned char> buffer_;

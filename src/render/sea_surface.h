@@ -45,11 +45,6 @@ class SeaSurface {
   // Elevation eta (up +) of the sea at world (x, y) and time t.
   double elevation(double t, double x, double y) const;
 
-  // The elevations of the last update on the world grid, row r at world
-  // y = cy - half_width + r dy, column c at x = cx - half_length + c dx
-  // (row-major, rows x columns).
-  const std::vector<float>& last_grid() const { return grid_; }
-
   const ocean::WaveField& waves() const { return *waves_; }
 
  private:

@@ -234,8 +234,6 @@ void VideoEncoder::feed() {
       p += n;
       left -= static_cast<size_t>(n);
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++frames_written_;
   }
 }
 

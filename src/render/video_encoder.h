@@ -57,8 +57,6 @@ class VideoEncoder {
   // it failed (with the end of ffmpeg's messages).
   std::string finish();
 
-  int frames_written() const { return frames_written_; }
-
  private:
   void feed();
 
@@ -72,7 +70,6 @@ class VideoEncoder {
   bool closing_ = false;
   bool failed_ = false;
   std::string failure_;
-  int frames_written_ = 0;
   std::thread feeder_;
   bool finished_ = false;
 };

@@ -102,33 +102,6 @@ void draw_points(const std::vector<double>& x, const std::vector<double>& y, boo
 
 }  // namespace
 
-Series histogram(const std::string& label, const std::vector<double>& values, int bins) {
-  Series s;
-  s.label = label;
-  Range r;
-  for (double v : values) r.add(v);
-  r.finish(false);
-  bins = std::max(bins, 1);
-  std::vector<double> count(bins, 0.0);
-  const double w = (r.hi - r.lo) / bins;
-  for (double v : values) {
-    if (!std::isfinite(v)) continue;
-    int b = static_cast<int>((v - r.lo) / w);
-    count[std::clamp(b, 0, bins - 1)] += 1.0;
-  }
-  s.x.push_back(r.lo);
-  s.y.push_back(0.0);
-  for (int b = 0; b < bins; ++b) {
-    s.x.push_back(r.lo + b * w);
-    s.y.push_back(count[b]);
-    s.x.push_back(r.lo + (b + 1) * w);
-    s.y.push_back(count[b]);
-  }
-  s.x.push_back(r.hi);
-  s.y.push_back(0.0);
-  return s;
-}
-
 bool write_png(const Figure& fig, const std::string& path, std::string* error) {
   if (fig.panels.empty()) {
     if (error) *error = "figure has no panels: " + path;

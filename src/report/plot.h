@@ -35,9 +35,6 @@ struct Figure {
   int columns = 1;  // panels laid out in this many columns
 };
 
-// A histogram as a step-line series over `bins` equal bins of the values.
-Series histogram(const std::string& label, const std::vector<double>& values, int bins);
-
 // Writes the figure; returns false and sets *error (naming path and the
 // reason) on failure. Never ends the process: PLplot draws into a private
 // scratch file, which is checked and copied to path with checked writes.

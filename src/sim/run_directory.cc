@@ -9,13 +9,6 @@ namespace auvdive {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string>& run_directory_outputs() {
-  static const std::vector<std::string> names = {"scenario.yaml", "log.csv",        "timing.csv",
-                                                 "summary.json",  "trajectory.csv", "figures",
-                                                 "frames",        "video.mp4"};
-  return names;
-}
-
 namespace {
 
 // What a new run does not necessarily write again: the files it writes

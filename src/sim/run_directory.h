@@ -12,9 +12,6 @@
 
 namespace auvdive {
 
-// The names of everything a run and its render write into a run directory.
-const std::vector<std::string>& run_directory_outputs();
-
 // True if dir is a run directory (see the header).
 bool is_run_directory(const std::string& dir);
 
