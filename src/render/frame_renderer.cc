@@ -75,6 +75,18 @@ SeaPatchSpec profile_patch(const SeaPatchSpec& spec) {
   return p;
 }
 
+// Narrows the field of view of the scene's cameras so that `span` [m] at
+// `distance` [m] fills the frame's height.
+void zoom_to_span(const mjModel* m, double span, double distance, mjvScene* scene) {
+  const double half_fov = 0.5 * m->vis.global.fovy * M_PI / 180.0;
+  const float zoom = static_cast<float>(span / (2.0 * distance * std::tan(half_fov)));
+  for (mjvGLCamera& gc : scene->camera) {
+    gc.frustum_bottom *= zoom;
+    gc.frustum_top *= zoom;
+    gc.frustum_center *= zoom;
+  }
+}
+
 int font_scale_for(int height) {
   if (height < 300) return mjFONTSCALE_50;
   if (height < 600) return mjFONTSCALE_100;
@@ -108,22 +120,6 @@ CameraView choose_camera(const std::string& option, RenderCamera scenario, const
                                 "' (expected profile, side, chase, below or above)");
   }
   return view;
-}
-
-const char* camera_view_name(CameraView v) {
-  switch (v) {
-    case CameraView::kProfile:
-      return "profile";
-    case CameraView::kSide:
-      return "side";
-    case CameraView::kChase:
-      return "chase";
-    case CameraView::kBelow:
-      return "below";
-    case CameraView::kAbove:
-      return "above";
-  }
-  return "side";
 }
 
 void profile_framing(double hull_z_min, double depth_ref_max, double max_elevation,
@@ -283,14 +279,7 @@ void FrameRenderer::draw_fin_insets() {
     c.elevation = 0.0;
     mjv_updateCamera(m, d, &c, &scene_);
     // a narrower field than the model's: a close-up from a distance
-    const double half_fov = 0.5 * m->vis.global.fovy * M_PI / 180.0;
-    const float zoom =
-        static_cast<float>(kInsetField / (2.0 * kInsetDistance * std::tan(half_fov)));
-    for (mjvGLCamera& gc : scene_.camera) {
-      gc.frustum_bottom *= zoom;
-      gc.frustum_top *= zoom;
-      gc.frustum_center *= zoom;
-    }
+    zoom_to_span(m, kInsetField, kInsetDistance, &scene_);
     const mjrRect frame{left - 2, bottom - 2, w + 4, h + 4};
     mjr_rectangle(frame, 0.9f, 0.9f, 0.9f, 1.0f);
     const mjrRect rect{left, bottom, w, h};
@@ -369,19 +358,10 @@ void FrameRenderer::draw(double t, const double* qpos, double depth_ref, Hud* hu
   }
   if (profile) {
     add_profile_lines(t, depth_ref);
+    // zoom the model's field of view to the framed span
+    zoom_to_span(m, style_.profile_top - style_.profile_bottom, cam_.distance, &scene_);
   } else {
     add_reference_marker(depth_ref);
-  }
-  if (profile) {
-    // zoom the model's field of view to the framed span
-    const double half_fov = 0.5 * m->vis.global.fovy * M_PI / 180.0;
-    const double span = style_.profile_top - style_.profile_bottom;
-    const float zoom = static_cast<float>(span / (2.0 * cam_.distance * std::tan(half_fov)));
-    for (mjvGLCamera& gc : scene_.camera) {
-      gc.frustum_bottom *= zoom;
-      gc.frustum_top *= zoom;
-      gc.frustum_center *= zoom;
-    }
   }
   main_camera_ = mjv_averageCamera(scene_.camera, scene_.camera + 1);
   sea_seconds_ +=
@@ -431,12 +411,6 @@ RgbImage FrameRenderer::overlay_text(const RgbImage& image,
   return out;
 }
 
-void FrameRenderer::hull_position(const double* qpos, double out[3]) {
-  model_->set_qpos(qpos);
-  const int hull = model_->parts().hull_body;
-  for (int i = 0; i < 3; ++i) out[i] = model_->data()->xpos[3 * hull + i];
-}
-
 bool FrameRenderer::project(const double p[3], double* column, double* row) const {
   const mjvGLCamera& c = main_camera_;
   const double v[3] = {p[0] - c.pos[0], p[1] - c.pos[1], p[2] - c.pos[2]};
@@ -457,9 +431,7 @@ bool FrameRenderer::project(const double p[3], double* column, double* row) cons
 }
 
 void FrameRenderer::read_rgb(unsigned char* out) {
-  gl_->make_current();
-  const mjrRect viewport{0, 0, style_.width, style_.height};
-  mjr_readPixels(bottom_up_.data(), nullptr, viewport, &context_);
+  read_rgb_bottom_up(bottom_up_.data());
   // OpenGL rows run bottom-up; images top-down
   const size_t row = static_cast<size_t>(style_.width) * 3;
   for (int r = 0; r < style_.height; ++r) {

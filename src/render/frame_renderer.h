@@ -45,7 +45,6 @@ enum class CameraView {
 
 // Parses "profile", "side", "chase", "below", "above"; false on anything else.
 bool parse_camera_view(const std::string& name, CameraView* out);
-const char* camera_view_name(CameraView v);
 
 // The camera of a render: the --camera option's name when given, else the
 // scenario's render.camera. Throws std::invalid_argument starting with
@@ -98,9 +97,6 @@ class FrameRenderer {
   RgbImage overlay_text(const RgbImage& image,
                         const std::vector<std::pair<mjrRect, std::string>>& texts);
 
-  // The world position of the hull body at qpos (sets the model's state).
-  void hull_position(const double* qpos, double out[3]);
-
   // The pixel (column from the left, row from the top, fractional) where
   // world point p appears in the last frame's main view; false when it is
   // behind the camera.
@@ -114,11 +110,8 @@ class FrameRenderer {
   int height() const { return style_.height; }
   const RenderModel& model() const { return *model_; }
   const SeaSurface& sea() const { return *sea_; }
-  // Whether the camera of the last frame was under the sea surface.
-  bool camera_under_water() const { return under_water_; }
   // The camera of the last frame (MuJoCo's free camera).
   const mjvCamera& camera() const { return cam_; }
-  const char* gl_renderer() const { return gl_->renderer_name(); }
   // Wall time spent so far refilling the sea and updating the scene [s].
   double sea_seconds() const { return sea_seconds_; }
 
