@@ -126,13 +126,15 @@ CompareResult compare_runs(const std::vector<std::string>& run_dirs, const std::
   pitch.series.push_back(
       Series{"reference", t0, scaled(runs.front().log.at("pitch_ref"), kRadToDeg), 9, true});
   f4.panels = {depth, pitch};
-  std::string err;
-  const std::string fig4 = out_dir + "/fig4_depth_pitch.png";
-  if (report::write_png(f4, fig4, &err)) {
-    result.files.push_back(fig4);
-  } else {
-    failures.add(err);
-  }
+  auto write_figure = [&](const Figure& f, const std::string& path) {
+    std::string err;
+    if (report::write_png(f, path, &err)) {
+      result.files.push_back(path);
+    } else {
+      failures.add(err);
+    }
+  };
+  write_figure(f4, out_dir + "/fig4_depth_pitch.png");
 
   // Fig. 5: bow and stern elevators
   Figure f5;
@@ -146,12 +148,7 @@ CompareResult compare_runs(const std::vector<std::string>& run_dirs, const std::
         Series{runs[i].label, t, scaled(runs[i].log.at("stern"), kRadToDeg), int(i)});
   }
   f5.panels = {bow, stern};
-  const std::string fig5 = out_dir + "/fig5_elevators.png";
-  if (report::write_png(f5, fig5, &err)) {
-    result.files.push_back(fig5);
-  } else {
-    failures.add(err);
-  }
+  write_figure(f5, out_dir + "/fig5_elevators.png");
 
   // the metrics table
   std::ostringstream md;

@@ -94,8 +94,11 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
   // after approaching from the other side
   if (m.depth_overshoot < 0) m.depth_overshoot = 0;
 
-  // elevators: rates, travel, constraint violations
+  // elevators (rates, travel, constraint violations), observers, solver
   double ss_bow_rate = 0, ss_stern_rate = 0;
+  double ss_w = 0, ss_q = 0, ss_cw = 0, ss_cq = 0;
+  std::vector<double> times, Z, M;
+  times.reserve(rows.size());
   for (size_t k = 0; k < rows.size(); ++k) {
     const LogRow& r = rows[k];
     bool fins_bad = std::abs(r.fins[kBow]) > a.bow_limit * (1 + fin_tol) + 1e-9 ||
@@ -121,27 +124,10 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
     m.violations_pitch += pitch_bad;
     m.violations_depth += depth_bad && !start_on_bound;
     m.constraint_violations += fins_bad || rate_bad || pitch_bad || (depth_bad && !start_on_bound);
-  }
-  m.bow_rate_rms = rms(ss_bow_rate, n - 1);
-  m.stern_rate_rms = rms(ss_stern_rate, n - 1);
-
-  // observers
-  double ss_w = 0, ss_q = 0, ss_cw = 0, ss_cq = 0;
-  for (const LogRow& r : rows) {
     ss_w += std::pow(r.x_hat[kHeaveVel] - r.x[kHeaveVel], 2);
     ss_q += std::pow(r.x_hat[kPitchRate] - r.x[kPitchRate], 2);
     ss_cw += std::pow(r.x_cmp[kHeaveVel] - r.x[kHeaveVel], 2);
     ss_cq += std::pow(r.x_cmp[kPitchRate] - r.x[kPitchRate], 2);
-  }
-  m.observer_rmse_heave_vel = rms(ss_w, n);
-  m.observer_rmse_pitch_rate = rms(ss_q, n);
-  m.compare_rmse_heave_vel = rms(ss_cw, n);
-  m.compare_rmse_pitch_rate = rms(ss_cq, n);
-
-  // solver
-  std::vector<double> times, Z, M;
-  times.reserve(rows.size());
-  for (const LogRow& r : rows) {
     times.push_back(r.solve_time_us);
     Z.push_back(r.wave[0]);
     M.push_back(r.wave[1]);
@@ -151,6 +137,12 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
       ++m.non_optimal_solves;
     }
   }
+  m.bow_rate_rms = rms(ss_bow_rate, n - 1);
+  m.stern_rate_rms = rms(ss_stern_rate, n - 1);
+  m.observer_rmse_heave_vel = rms(ss_w, n);
+  m.observer_rmse_pitch_rate = rms(ss_q, n);
+  m.compare_rmse_heave_vel = rms(ss_cw, n);
+  m.compare_rmse_pitch_rate = rms(ss_cq, n);
   m.solve_time_us_median = quantile(times, 0.5);
   m.solve_time_us_p99 = quantile(times, 0.99);
   m.wave_heave_force_std = stddev(Z);

@@ -131,75 +131,60 @@ bool write_run_figures(const Scenario& s, const std::vector<LogRow>& rows, const
   if (!report::write_png(f1, dir + "/figures/depth_pitch.png", error)) return false;
 
   // elevators: angles and rates
-  std::vector<double> bow_rate(rows.size(), 0.0), stern_rate(rows.size(), 0.0);
-  for (size_t k = 1; k < rows.size(); ++k) {
-    bow_rate[k] = (rows[k].fins[kBow] - rows[k - 1].fins[kBow]) / s.controller.period() * kRadToDeg;
-    stern_rate[k] =
-        (rows[k].fins[kStern] - rows[k - 1].fins[kStern]) / s.controller.period() * kRadToDeg;
-  }
   const ActuatorLimits& act = s.constraints.actuator;
-  const double bl = act.bow_limit * kRadToDeg, sl = act.stern_limit * kRadToDeg;
   const double rl = act.rate_limit * kRadToDeg;
   Figure f2;
   f2.title = title;
-  f2.panels.push_back(Panel{
-      "bow elevator",
-      "angle [deg]",
-      {Series{"bow", t, column(rows, [](const LogRow& r) { return r.fins[kBow] * kRadToDeg; }), 0},
-       Series{"command", t, column(rows, [](const LogRow& r) { return r.u_cmd[kBow] * kRadToDeg; }),
-              1, true}},
-      {-bl, bl}});
-  f2.panels.push_back(Panel{
-      "stern elevator",
-      "angle [deg]",
-      {Series{"stern", t, column(rows, [](const LogRow& r) { return r.fins[kStern] * kRadToDeg; }),
-              0},
-       Series{"command", t,
-              column(rows, [](const LogRow& r) { return r.u_cmd[kStern] * kRadToDeg; }), 1, true}},
-      {-sl, sl}});
-  f2.panels.push_back(Panel{"elevator rates",
-                            "rate [deg/s]",
-                            {Series{"bow", t, bow_rate, 0}, Series{"stern", t, stern_rate, 2}},
-                            {-rl, rl}});
+  std::vector<double> rates[2];
+  for (const int e : {kBow, kStern}) {
+    const char* name = e == kBow ? "bow" : "stern";
+    const double lim = (e == kBow ? act.bow_limit : act.stern_limit) * kRadToDeg;
+    std::vector<double> angle, command;
+    rates[e].assign(rows.size(), 0.0);
+    for (size_t k = 0; k < rows.size(); ++k) {
+      angle.push_back(rows[k].fins[e] * kRadToDeg);
+      command.push_back(rows[k].u_cmd[e] * kRadToDeg);
+      if (k > 0) {
+        rates[e][k] = (rows[k].fins[e] - rows[k - 1].fins[e]) / s.controller.period() * kRadToDeg;
+      }
+    }
+    f2.panels.push_back(Panel{std::string(name) + " elevator",
+                              "angle [deg]",
+                              {Series{name, t, angle, 0}, Series{"command", t, command, 1, true}},
+                              {-lim, lim}});
+  }
+  f2.panels.push_back(
+      Panel{"elevator rates",
+            "rate [deg/s]",
+            {Series{"bow", t, rates[kBow], 0}, Series{"stern", t, rates[kStern], 2}},
+            {-rl, rl}});
   if (!report::write_png(f2, dir + "/figures/elevators.png", error)) return false;
 
   // estimation, when an observer estimates
   if (s.observer.type != ObserverType::kTruth || s.observer.compare) {
     Figure f3;
     f3.title = title + ": state estimation";
-    auto add = [&](const char* what, const char* unit, int idx) {
+    // the errors (error true) show the comparison better than the overlaid states
+    auto add = [&](const char* what, const char* unit, int idx, bool error) {
       Panel p;
       p.title = what;
       p.ylabel = unit;
       std::vector<double> truth, est, cmp;
       for (const LogRow& r : rows) {
+        const double offset = error ? r.x[idx] : 0.0;
         truth.push_back(r.x[idx]);
-        est.push_back(r.x_hat[idx]);
-        cmp.push_back(r.x_cmp[idx]);
+        est.push_back(r.x_hat[idx] - offset);
+        cmp.push_back(r.x_cmp[idx] - offset);
       }
-      p.series.push_back(Series{"true", t, truth, 0});
-      p.series.push_back(Series{observer, t, est, 1, true});
-      if (s.observer.compare) p.series.push_back(Series{other, t, cmp, 2, true});
+      if (!error) p.series.push_back(Series{"true", t, truth, 0});
+      p.series.push_back(Series{observer, t, est, 1, !error});
+      if (s.observer.compare) p.series.push_back(Series{other, t, cmp, 2, !error});
       f3.panels.push_back(p);
     };
-    // the errors show the comparison better than the overlaid states
-    auto add_error = [&](const char* what, const char* unit, int idx) {
-      Panel p;
-      p.title = what;
-      p.ylabel = unit;
-      std::vector<double> err, cmp;
-      for (const LogRow& r : rows) {
-        err.push_back(r.x_hat[idx] - r.x[idx]);
-        cmp.push_back(r.x_cmp[idx] - r.x[idx]);
-      }
-      p.series.push_back(Series{observer, t, err, 1});
-      if (s.observer.compare) p.series.push_back(Series{other, t, cmp, 2});
-      f3.panels.push_back(p);
-    };
-    add("heave velocity w (down +)", "w [m/s]", kHeaveVel);
-    add("pitch rate q (nose-up +)", "q [rad/s]", kPitchRate);
-    add_error("heave velocity estimation error", "error [m/s]", kHeaveVel);
-    add_error("pitch rate estimation error", "error [rad/s]", kPitchRate);
+    add("heave velocity w (down +)", "w [m/s]", kHeaveVel, false);
+    add("pitch rate q (nose-up +)", "q [rad/s]", kPitchRate, false);
+    add("heave velocity estimation error", "error [m/s]", kHeaveVel, true);
+    add("pitch rate estimation error", "error [rad/s]", kPitchRate, true);
     if (!report::write_png(f3, dir + "/figures/estimation.png", error)) return false;
   }
 

@@ -31,10 +31,6 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
-void write_text(const fs::path& p, const std::string& text) {
-  write_output_file(p.string(), text);
-}
-
 // The sweep a results directory holds (its sweep.yaml), if any.
 bool read_dir_sweep(const fs::path& dir, Sweep* out) {
   const fs::path p = dir / "sweep.yaml";
@@ -174,7 +170,7 @@ SweepOutcome run_sweep(const Sweep& sw, const SweepOptions& opt) {
   for (const SweepRun* r : structural_variants(sw, runs)) preflight(sw, *r);
 
   create_output_directory(dir.string());
-  write_text(dir / "sweep.yaml", sw.canonical_yaml());
+  write_output_file((dir / "sweep.yaml").string(), sw.canonical_yaml());
   if (done.dropped_tail || !retried.empty()) {
     // without the cut last line and the records of the runs run again
     std::string text;
@@ -328,7 +324,7 @@ SweepOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
   outcome.shard_count = recorded_shard_count(dirs);
 
   create_output_directory(out_dir);
-  write_text(fs::path(out_dir) / "sweep.yaml", sw.canonical_yaml());
+  write_output_file((fs::path(out_dir) / "sweep.yaml").string(), sw.canonical_yaml());
   write_runs_jsonl(outcome.records, (fs::path(out_dir) / "runs.jsonl").string());
   outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   SweepInvocation inv;
