@@ -29,17 +29,11 @@
 namespace auvdive {
 namespace {
 
+using bench::active_set_config;
 using bench::percentile;
 using bench::recorded_run;
 using bench::reference;
 using bench::Sample;
-
-PcNmolConfig pc_nmol_config() {
-  PcNmolConfig c;
-  c.model = paper_model();
-  c.qp_solver = QpBackend::kActiveSet;
-  return c;
-}
 
 NpcConfig npc_config() {
   NpcConfig c;
@@ -58,7 +52,7 @@ double time_us(F&& f) {
 void BM_NpcVsPcNmol(benchmark::State& state) {
   const std::vector<Sample>& run = recorded_run();
   NpcController npc(npc_config());
-  PcNmolController pc(pc_nmol_config());
+  PcNmolController pc(active_set_config());
   std::vector<double> npc_us, pc_us;
   long evals = 0, npc_steps = 0;
   size_t k = 0;
@@ -112,7 +106,7 @@ void BM_NpcStep(benchmark::State& state) {
 BENCHMARK(BM_NpcStep)->Unit(benchmark::kMicrosecond);
 
 void BM_PcNmolStep(benchmark::State& state) {
-  PcNmolController pc(pc_nmol_config());
+  PcNmolController pc(active_set_config());
   step_alone(state, &pc);
 }
 BENCHMARK(BM_PcNmolStep)->Unit(benchmark::kMicrosecond);

@@ -37,33 +37,37 @@ struct HullPoints {
   }
 };
 
-// Hull strips through kinematics(), which finds them equally spaced on a
-// line and advances the phasors from strip to strip.
-void BM_KinematicsHullStrips(benchmark::State& state) {
-  const HullPoints h;
+// kinematics(t, out) of the kPoints points every 0.1 s; the items are
+// point-component evaluations.
+template <typename Kinematics>
+void kinematics_loop(benchmark::State& state, Kinematics kinematics) {
   std::vector<PointKinematics> out(kPoints);
   double t = 0;
   for (auto _ : state) {
-    paper_sea().kinematics(t, h.x.data(), h.y.data(), h.d.data(), kPoints, out.data());
+    kinematics(t, out.data());
     benchmark::DoNotOptimize(out.data());
     t += 0.1;
   }
   state.SetItemsProcessed(state.iterations() * kPoints * 271);
+}
+
+// Hull strips through kinematics(), which finds them equally spaced on a
+// line and advances the phasors from strip to strip.
+void BM_KinematicsHullStrips(benchmark::State& state) {
+  const HullPoints h;
+  kinematics_loop(state, [&](double t, PointKinematics* out) {
+    paper_sea().kinematics(t, h.x.data(), h.y.data(), h.d.data(), kPoints, out);
+  });
 }
 BENCHMARK(BM_KinematicsHullStrips);
 
 // The same points given as a line.
 void BM_KinematicsOnLine(benchmark::State& state) {
   const HullPoints h;
-  std::vector<PointKinematics> out(kPoints);
   const double sx = h.x[1] - h.x[0], sd = h.d[1] - h.d[0];
-  double t = 0;
-  for (auto _ : state) {
-    paper_sea().kinematics_on_line(t, h.x[0], 0.0, h.d[0], sx, 0.0, sd, kPoints, out.data());
-    benchmark::DoNotOptimize(out.data());
-    t += 0.1;
-  }
-  state.SetItemsProcessed(state.iterations() * kPoints * 271);
+  kinematics_loop(state, [&](double t, PointKinematics* out) {
+    paper_sea().kinematics_on_line(t, h.x[0], 0.0, h.d[0], sx, 0.0, sd, kPoints, out);
+  });
 }
 BENCHMARK(BM_KinematicsOnLine);
 
@@ -77,14 +81,9 @@ void BM_KinematicsScattered(benchmark::State& state) {
     y[p] = ux(rng);
     d[p] = ud(rng);
   }
-  std::vector<PointKinematics> out(kPoints);
-  double t = 0;
-  for (auto _ : state) {
-    paper_sea().kinematics(t, x.data(), y.data(), d.data(), kPoints, out.data());
-    benchmark::DoNotOptimize(out.data());
-    t += 0.1;
-  }
-  state.SetItemsProcessed(state.iterations() * kPoints * 271);
+  kinematics_loop(state, [&](double t, PointKinematics* out) {
+    paper_sea().kinematics(t, x.data(), y.data(), d.data(), kPoints, out);
+  });
 }
 BENCHMARK(BM_KinematicsScattered);
 

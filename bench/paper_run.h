@@ -23,13 +23,18 @@ inline const ReferenceFn& reference() {
   return ref;
 }
 
+// PC-NMOL on the paper's model with the active-set backend.
+inline PcNmolConfig active_set_config() {
+  PcNmolConfig c;
+  c.model = paper_model();
+  c.qp_solver = QpBackend::kActiveSet;
+  return c;
+}
+
 inline const std::vector<Sample>& recorded_run() {
   static const std::vector<Sample> run = [] {
     std::vector<Sample> samples;
-    PcNmolConfig c;
-    c.model = paper_model();
-    c.qp_solver = QpBackend::kActiveSet;
-    PcNmolController controller(c);
+    PcNmolController controller(active_set_config());
     PaperPlantConfig pc;
     pc.model = paper_model();
     PaperModelPlant plant(pc);
