@@ -160,6 +160,21 @@ bool ClosedLoop::step(const Vector2& u_cmd) {
   return decide_and_apply(out);
 }
 
+bool ClosedLoop::step_from(const CommandFn& command) {
+  if (!running_) return false;
+  Vector2 u;
+  const auto t0 = Clock::now();
+  try {
+    u = command(*this);
+  } catch (const std::exception& e) {
+    rows_.push_back(current_);
+    stop(at_time(std::string("controller failed: ") + e.what(), current_.t));
+    return false;
+  }
+  current_.solve_time_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+  return step(u);
+}
+
 bool ClosedLoop::decide_and_apply(const ControlOutput& out) {
   LogRow& row = current_;
   row.u_cmd = out.u;
@@ -205,7 +220,7 @@ LoopResult run_closed_loop(const RunModel& model, const LoopHooks& hooks) {
       if (hooks.on_row) hooks.on_row(loop.rows()[emitted]);
     }
   };
-  while (loop.step()) {
+  while (hooks.command ? loop.step_from(hooks.command) : loop.step()) {
     emit();
     if (hooks.on_progress) hooks.on_progress(loop.current().t);
   }

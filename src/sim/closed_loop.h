@@ -63,6 +63,13 @@ class ClosedLoop {
   // Never throws for a failure of the physics or a controller.
   bool step();
   bool step(const Vector2& u_cmd);
+  // step(u) with u = command(*this), a controller outside the loop that
+  // reads current() (the Python module's callables). An exception it
+  // throws stops the loop as a failing built-in controller does (status
+  // "controller failed: <what> at t = ..."); its wall time is the row's
+  // solve_time_us.
+  using CommandFn = std::function<Vector2(const ClosedLoop&)>;
+  bool step_from(const CommandFn& command);
 
   bool running() const { return running_; }
   bool ok() const { return status_ == "ok"; }
@@ -111,10 +118,14 @@ struct LoopHooks {
   // Called once the parts are built, before the first sample (e.g. to
   // install a plant sub-step hook).
   std::function<void(ClosedLoop&)> on_start;
+  // When set, each sample's command comes from here (ClosedLoop::step_from)
+  // instead of the built-in controller.
+  ClosedLoop::CommandFn command;
 };
 
 // Builds a ClosedLoop, resets it and steps it with the built-in
-// controller to the end of the duration (a loop over step()).
+// controller (or hooks.command) to the end of the duration (a loop over
+// step()).
 LoopResult run_closed_loop(const RunModel& model, const LoopHooks& hooks = {});
 
 }  // namespace auvdive

@@ -250,6 +250,7 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   std::unique_ptr<TrajectoryWriter> trajectory;
   ProgressBar bar(opt.progress_label, s.duration, opt.quiet);
   LoopHooks hooks;
+  hooks.command = opt.command;
   hooks.on_start = [&](ClosedLoop& loop) {
     const int nq = static_cast<int>(loop.plant().configuration().size());
     if (opt.out_dir.empty() || nq == 0) return;

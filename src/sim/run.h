@@ -24,6 +24,9 @@ struct RunOptions {
   bool quiet = false;   // no progress bar
   bool figures = true;
   std::string progress_label = "run";
+  // When set, the commands come from here instead of the scenario's
+  // controller (LoopHooks::command; logged with qp_status "external").
+  ClosedLoop::CommandFn command;
 };
 
 struct RunOutcome {
