@@ -20,6 +20,10 @@ option(AUVDIVE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(AUVDIVE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # OFF: the controllers alone, without MuJoCo, OSMesa, PLplot, yaml-cpp etc.
 option(AUVDIVE_BUILD_TESTBED "Build the testbed (src/) and the auvdive program" ON)
+# The Python module `auvdive` (python/): needs the testbed, pybind11 and
+# Python 3's development files (scripts/setup installs them; a missing one
+# stops the configuration rather than silently dropping the module and its tests).
+option(AUVDIVE_BUILD_PYTHON "Build the Python module auvdive (python/)" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
@@ -69,6 +73,10 @@ function(auvdive_area name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cc)
   if(sources)
     add_library(auvdive_${name} STATIC ${sources})
+    # the Python module links the libraries into a shared object
+    if(AUVDIVE_BUILD_PYTHON)
+      set_target_properties(auvdive_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    endif()
     target_include_directories(auvdive_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>)
     target_link_libraries(auvdive_${name} PUBLIC ${ARGN})
   else()
@@ -160,6 +168,11 @@ endif()
 # --- example controller plugins (after the tests: test_plugin needs them) ---
 if(AUVDIVE_BUILD_TESTBED)
   add_subdirectory(examples/plugins)
+endif()
+
+# --- the Python module (build/python) and its pytest suite ------------------
+if(AUVDIVE_BUILD_TESTBED AND AUVDIVE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # --- benchmarks: bench/*.cc, built but not run by the tests ---------------
