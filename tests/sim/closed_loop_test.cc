@@ -155,5 +155,35 @@ TEST(ClosedLoop, ANonFiniteOutsideCommandStopsTheLoopWithARow) {
   EXPECT_FALSE(loop.step());  // stays stopped
 }
 
+// A controller outside the loop (step_from, hooks.command): the commands it
+// returns are the run's, its exception stops the loop with a row and the
+// built-in controller's kind of status.
+TEST(ClosedLoop, StepFromACommandFunctionReproducesTheRunAndStopsOnItsException) {
+  Scenario s = paper_pid();
+  s.duration = 5;
+  const RunModel model = build_run_model(s);
+  const LoopResult reference = run_closed_loop(model);
+  ASSERT_TRUE(reference.ok) << reference.status;
+  LoopHooks hooks;
+  hooks.command = [&](const ClosedLoop& loop) {
+    return reference.rows[static_cast<size_t>(loop.sample_index())].u_cmd;
+  };
+  const LoopResult outside = run_closed_loop(model, hooks);
+  ASSERT_TRUE(outside.ok) << outside.status;
+  ASSERT_EQ(outside.rows.size(), reference.rows.size());
+  for (size_t k = 0; k < outside.rows.size(); ++k) {
+    EXPECT_EQ(outside.rows[k].x, reference.rows[k].x) << "k = " << k;
+    EXPECT_EQ(outside.rows[k].status, SolveStatus::kExternal);
+  }
+  hooks.command = [](const ClosedLoop& loop) -> Vector2 {
+    if (loop.sample_index() == 3) throw std::runtime_error("no command");
+    return Vector2::Zero();
+  };
+  const LoopResult failed = run_closed_loop(model, hooks);
+  EXPECT_FALSE(failed.ok);
+  EXPECT_EQ(failed.status, "controller failed: no command at t = 0.3 s");
+  EXPECT_EQ(failed.rows.size(), 4u);
+}
+
 }  // namespace
 }  // namespace auvdive
