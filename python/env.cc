@@ -250,15 +250,22 @@ class Env {
   }
 
   static py::dict info(const ClosedLoop& loop) {
+    // the keys and "ok" made once (and never freed: no Python object may
+    // be destroyed after the interpreter finalizes)
+    struct Keys {
+      py::str t{"t"}, sample{"sample"}, state{"state"}, fins{"fins"}, u_applied{"u_applied"},
+          wave_load{"wave_load"}, status{"status"}, ok{"ok"};
+    };
+    static const Keys* keys = new Keys;
     const LogRow& r = loop.current();
     py::dict d;
-    d["t"] = r.t;
-    d["sample"] = loop.sample_index();
-    d["state"] = array_of<4>(r.x);
-    d["fins"] = array_of<2>(r.fins);
-    d["u_applied"] = array_of<2>(r.u_applied);
-    d["wave_load"] = array_of<2>(r.wave);
-    d["status"] = loop.status();
+    d[keys->t] = r.t;
+    d[keys->sample] = loop.sample_index();
+    d[keys->state] = array_of<4>(r.x);
+    d[keys->fins] = array_of<2>(r.fins);
+    d[keys->u_applied] = array_of<2>(r.u_applied);
+    d[keys->wave_load] = array_of<2>(r.wave);
+    d[keys->status] = loop.ok() ? keys->ok : py::str(loop.status());
     return d;
   }
 
