@@ -4,8 +4,22 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace auvdive {
+namespace {
+
+// The polish: rounds of active-set changes per attempt, the KKT tolerance
+// (relative to 1 + |gamma_i| for rows, to 1 + max |lambda| for the
+// multipliers' signs), and how far a row must stick out of the span of the
+// rows chosen before it (relative to its norm) to be added.
+constexpr int kPolishRounds = 16;
+constexpr double kPolishTolerance = 1e-9;
+constexpr double kIndependence = 1e-8;
+// A row's place in the polish.
+enum PolishState : char { kInactive = 0, kActive = 1, kSaturated = 2 };
+
+}  // namespace
 
 HildrethSolver::HildrethSolver(const HildrethSettings& settings) : settings_(settings) {
   if (settings_.max_iterations < 1) {
@@ -25,13 +39,155 @@ void HildrethSolver::reserve(int n, int m) {
     L_.resize(n, n);
     xt_.resize(n);
     W_.resize(n, std::max<Eigen::Index>(m, W_.cols()));
+    x0t_.resize(n);
+    xu_.resize(n);
+    xp_.resize(n);
+    basis_.resize(n, n);
+    R_.resize(n, n);
+    rhs_.resize(n);
+    chosen_.reserve(n);
   }
   if (m > norm2_.size()) {
     norm2_.resize(m);
     lambda_.resize(m);
     cap_.resize(m);
     working_.reserve(m);
+    lambda_p_.resize(m);
+    state_.resize(m);
+    next_state_.resize(m);
+    priority_.resize(m);
+    order_.reserve(m);
   }
+}
+
+bool HildrethSolver::polish(const QpProblem& p) {
+  const int n = n_;
+  const int m = static_cast<int>(p.M.rows());
+  // Row i's slack at x~ and the tolerance of its bound (the active-set
+  // backend's and the controller's: relative to 1 + |gamma_i|).
+  auto slack = [&](int i, const Eigen::VectorXd& xt) {
+    return p.gamma[i] - dot_n(&W_(0, i), xt.data(), n);
+  };
+  auto tolerance = [&](int i) { return kPolishTolerance * (1.0 + std::abs(p.gamma[i])); };
+
+  // The sets guessed from the sweeps' iterate: a hard row is active if it
+  // carries a multiplier or is violated; a soft row is saturated (lambda =
+  // rho) if violated, active if it carries a multiplier and holds.
+  for (int i = 0; i < m; ++i) {
+    lambda_p_[i] = lambda_[i];
+    priority_[i] = 0;
+    if (norm2_[i] == 0.0) {
+      state_[i] = kInactive;
+      continue;
+    }
+    const double s = slack(i, xt_);
+    if (!is_soft_row(p, i)) {
+      state_[i] = (lambda_[i] > 0.0 || s < -tolerance(i)) ? kActive : kInactive;
+    } else if (s < -tolerance(i)) {
+      state_[i] = kSaturated;
+    } else {
+      state_[i] = (lambda_[i] > 0.0 && s <= tolerance(i)) ? kActive : kInactive;
+    }
+  }
+
+  for (int round = 0; round < kPolishRounds; ++round) {
+    // x~ with the saturated rows' multipliers in: x~0 - sum_U rho w_i.
+    xu_ = x0t_;
+    order_.clear();
+    for (int i = 0; i < m; ++i) {
+      if (state_[i] == kSaturated) xu_ -= cap_[i] * W_.col(i);
+      if (state_[i] == kActive) order_.push_back(i);
+    }
+    // Equality rows: first those left out before while violated (most often
+    // first), then hard before soft, larger multipliers first, then the row
+    // order; at most n linearly independent ones (Gram-Schmidt, W_B = Q R).
+    std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+      if (priority_[a] != priority_[b]) return priority_[a] > priority_[b];
+      const bool soft_a = is_soft_row(p, a), soft_b = is_soft_row(p, b);
+      if (soft_a != soft_b) return !soft_a;
+      if (lambda_p_[a] != lambda_p_[b]) return lambda_p_[a] > lambda_p_[b];
+      return a < b;
+    });
+    chosen_.clear();
+    for (int i : order_) {
+      const int r = static_cast<int>(chosen_.size());
+      if (r == n) break;
+      auto q = basis_.col(r);
+      q = W_.col(i);
+      for (int k = 0; k < r; ++k) {
+        R_(k, r) = basis_.col(k).dot(q);
+        q -= R_(k, r) * basis_.col(k);
+      }
+      const double residual = q.norm();
+      if (!(residual > kIndependence * std::sqrt(norm2_[i]))) continue;
+      R_(r, r) = residual;
+      q /= residual;
+      chosen_.push_back(i);
+    }
+    // mu from R'R mu = W_B' xu - gamma_B, and x~ = xu - W_B mu.
+    const int b = static_cast<int>(chosen_.size());
+    for (int k = 0; k < b; ++k) {
+      rhs_[k] = dot_n(&W_(0, chosen_[k]), xu_.data(), n) - p.gamma[chosen_[k]];
+    }
+    for (int k = 0; k < b; ++k) {  // R' z = rhs
+      double s = rhs_[k];
+      for (int j = 0; j < k; ++j) s -= R_(j, k) * rhs_[j];
+      rhs_[k] = s / R_(k, k);
+    }
+    for (int k = b - 1; k >= 0; --k) {  // R mu = z
+      double s = rhs_[k];
+      for (int j = k + 1; j < b; ++j) s -= R_(k, j) * rhs_[j];
+      rhs_[k] = s / R_(k, k);
+    }
+    xp_ = xu_;
+    for (int i = 0; i < m; ++i) lambda_p_[i] = state_[i] == kSaturated ? cap_[i] : 0.0;
+    for (int k = 0; k < b; ++k) {
+      xp_ -= rhs_[k] * W_.col(chosen_[k]);
+      lambda_p_[chosen_[k]] = rhs_[k];
+    }
+    if (!xp_.allFinite()) return false;
+
+    // The KKT conditions, row by row; a row that fails moves (all at once,
+    // as in a primal-dual active-set step).
+    const double multiplier_scale = 1.0 + lambda_p_.head(m).cwiseAbs().maxCoeff();
+    bool optimal = true;
+    for (int i = 0; i < m; ++i) {
+      next_state_[i] = state_[i];
+      if (norm2_[i] == 0.0) continue;
+      const bool in_basis =
+          state_[i] == kActive && std::find(chosen_.begin(), chosen_.end(), i) != chosen_.end();
+      const double s = slack(i, xp_);
+      if (in_basis) {
+        if (lambda_p_[i] < -kPolishTolerance * multiplier_scale) {
+          optimal = false;
+          next_state_[i] = kInactive;
+        } else if (lambda_p_[i] > cap_[i]) {
+          optimal = false;
+          next_state_[i] = kSaturated;
+        }
+      } else if (state_[i] == kSaturated) {
+        if (s > tolerance(i)) {
+          optimal = false;
+          next_state_[i] = kActive;
+        }
+      } else if (s < -tolerance(i)) {
+        // Violated: a row becomes active, or saturated if it is a soft row
+        // the basis left out (it cannot hold with equality next to them).
+        optimal = false;
+        next_state_[i] = is_soft_row(p, i) && state_[i] == kActive ? kSaturated : kActive;
+        if (state_[i] == kActive) ++priority_[i];  // a candidate the basis left out
+      } else {
+        next_state_[i] = kInactive;
+      }
+    }
+    if (optimal) {
+      for (int i = 0; i < m; ++i) lambda_[i] = std::clamp(lambda_p_[i], 0.0, cap_[i]);
+      xt_ = xp_;
+      return true;
+    }
+    std::swap(state_, next_state_);
+  }
+  return false;
 }
 
 void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
@@ -86,6 +242,7 @@ void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
   xt_ = -p.F;
   forward(xt_);
   if (!xt_.allFinite()) throw std::invalid_argument("hildreth: F is not finite");
+  x0t_ = xt_;
   lambda_.head(m).setZero();
   if (p.dual_start != nullptr && p.dual_start->size() >= m && p.dual_start->head(m).allFinite()) {
     for (int i = 0; i < m; ++i) {
@@ -122,6 +279,13 @@ void HildrethSolver::solve(const QpProblem& p, QpResult* res) {
     }
     const bool settled = largest_move <= settings_.tolerance * std::max(1.0, xt_.norm());
     if (settled && full_sweep) {
+      converged = true;
+      break;
+    }
+    // The polish, at sweeps 1, 2, 4, 8, ... and at the cap.
+    const bool polish_now =
+        (iterations & (iterations - 1)) == 0 || iterations == settings_.max_iterations;
+    if (settings_.polish && polish_now && !contradiction && polish(p)) {
       converged = true;
       break;
     }

@@ -49,6 +49,7 @@ PcNmolController::PcNmolController(PcNmolConfig config)
   hildreth.max_iterations = cfg_.hildreth_max_iterations;
   hildreth.tolerance = cfg_.hildreth_tolerance;
   hildreth.relaxation = cfg_.hildreth_relaxation;
+  hildreth.polish = cfg_.hildreth_polish;
   if (hildreth.max_iterations < 1) {
     throw std::invalid_argument("pc-nmol: hildreth_max_iterations must be at least 1");
   }

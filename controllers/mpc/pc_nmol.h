@@ -76,6 +76,7 @@ struct PcNmolConfig {
   int hildreth_max_iterations = 200;
   double hildreth_tolerance = 1e-8;
   double hildreth_relaxation = 1.0;  // SOR omega in (0, 2); 1 is the paper's step
+  bool hildreth_polish = true;       // HildrethSettings::polish (false: the paper's sweeps alone)
   // Start Hildreth from the previous sample's multipliers (when that sample
   // solved a QP), shifted one step along the horizon, instead of from zero.
   bool hildreth_warm_start = true;

@@ -88,6 +88,10 @@ struct HildrethSettings {
   // Over-relaxation omega in (0, 2) of each coordinate step (projected SOR;
   // 1 is the paper's plain Hildreth / projected Gauss-Seidel step).
   double relaxation = 1.0;
+  // Finish with the active-set polish of hildreth.h: the equality problem
+  // on the sweeps' active set, accepted only when every KKT condition holds
+  // (false: the paper's sweeps alone).
+  bool polish = true;
 };
 struct ActiveSetSettings {
   int max_iterations = 1000;            // additions plus removals of constraints

@@ -17,22 +17,7 @@ namespace {
 // The scenario's default controller.hildreth_relaxation (src/sim/scenario.h).
 constexpr double kScenarioRelaxation = 1.7;
 
-// The soft QPs the active-set controller builds on the paper loop (the
-// rows as PC-NMOL lays them out, with their soft range).
-const std::vector<testing::OwnedQp>& soft_closed_loop_qps() {
-  static const std::vector<testing::OwnedQp> qps = [] {
-    std::vector<testing::OwnedQp> out;
-    PcNmolController controller(testing::paper_pc_nmol(QpBackend::kActiveSet));
-    testing::run_paper_loop(controller, 60.0,
-                            [&](const PcNmolController& c, const Vector2&, const ControlOutput&) {
-                              if (c.last_step_solved_qp()) {
-                                out.push_back(testing::OwnedQp::copy_of(c.last_qp()));
-                              }
-                            });
-    return out;
-  }();
-  return qps;
-}
+using testing::soft_closed_loop_qps;
 
 // Largest violation of the hard rows [0, hard_end) by x, each relative to
 // 1 + |gamma_i| (the controller's and the active-set backend's tolerance).
@@ -49,6 +34,7 @@ TEST(HildrethSafety, AtASmallCapHildrethBreaksHardRows) {
   // The premise: one sweep from zero leaves plans outside the input bounds.
   HildrethSettings one;
   one.max_iterations = 1;
+  one.polish = false;  // the sweeps alone
   HildrethSolver hildreth(one);
   int broken = 0;
   for (const auto& q : soft_closed_loop_qps()) {
@@ -63,6 +49,7 @@ TEST(HildrethSafety, APlanThatBreaksAHardRowIsReplacedByTheExactOne) {
   PcNmolConfig c = testing::paper_pc_nmol(QpBackend::kHildreth);
   c.hildreth_max_iterations = 1;  // a cap small enough to break hard rows
   c.hildreth_relaxation = 1.0;
+  c.hildreth_polish = false;  // the sweeps alone
   PcNmolController controller(c);
   ActiveSetSolver exact;
   int qps = 0, fallbacks = 0;
@@ -92,6 +79,7 @@ TEST(HildrethConvergence, OverRelaxationNeedsFarFewerSweepsOnTheIllConditionedQp
   // the paper's) against the scenario default's over-relaxed one.
   HildrethSettings plain, relaxed;
   plain.max_iterations = relaxed.max_iterations = 20000;
+  plain.polish = relaxed.polish = false;  // the sweeps alone
   relaxed.relaxation = kScenarioRelaxation;
   HildrethSolver a(plain), b(relaxed);
   long sweeps_plain = 0, sweeps_relaxed = 0;
@@ -119,10 +107,11 @@ TEST(HildrethConvergence, TheScenarioDefaultsBringFarFewerClosedLoopQpsToTheCap)
   // step from zero (as the paper) against over-relaxation with the shifted
   // warm start (the scenario's defaults). A QP at the cap shows as
   // approximate (plan within the hard rows) or fallback (exact plan).
-  auto at_cap = [](double relaxation, bool warm_start) {
+  auto at_cap = [](double relaxation, bool warm_start, bool polish) {
     PcNmolConfig c = testing::paper_pc_nmol(QpBackend::kHildreth);
     c.hildreth_relaxation = relaxation;
     c.hildreth_warm_start = warm_start;
+    c.hildreth_polish = polish;
     PcNmolController controller(c);
     int n = 0;
     testing::run_paper_loop(
@@ -131,8 +120,8 @@ TEST(HildrethConvergence, TheScenarioDefaultsBringFarFewerClosedLoopQpsToTheCap)
         });
     return n;
   };
-  const int plain = at_cap(1.0, false);
-  const int defaults = at_cap(kScenarioRelaxation, true);
+  const int plain = at_cap(1.0, false, false);
+  const int defaults = at_cap(kScenarioRelaxation, true, true);
   EXPECT_GE(plain, 35);  // measured 43 (1 approximate, 42 fallback) of 273 QPs
   EXPECT_LE(defaults, plain / 2);
 }

@@ -138,6 +138,7 @@ TEST(Hildreth, CapOfOneSweepIsReportedHonestly) {
   const auto& qps = testing::closed_loop_qps();
   HildrethSettings one;
   one.max_iterations = 1;
+  one.polish = false;  // the sweeps alone
   HildrethSolver solver(one);
   int approximate = 0;
   for (const auto& q : qps) {

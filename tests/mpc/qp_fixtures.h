@@ -175,4 +175,19 @@ inline const std::vector<OwnedQp>& closed_loop_qps() {
   return qps;
 }
 
+// The soft QPs the active-set controller solved on the paper loop (the
+// rows as PC-NMOL lays them out, with their soft range).
+inline const std::vector<OwnedQp>& soft_closed_loop_qps() {
+  static const std::vector<OwnedQp> qps = [] {
+    std::vector<OwnedQp> out;
+    PcNmolController controller(paper_pc_nmol(QpBackend::kActiveSet));
+    run_paper_loop(controller, 60.0,
+                   [&](const PcNmolController& c, const Vector2&, const ControlOutput&) {
+                     if (c.last_step_solved_qp()) out.push_back(OwnedQp::copy_of(c.last_qp()));
+                   });
+    return out;
+  }();
+  return qps;
+}
+
 }  // namespace auvdive::testing
