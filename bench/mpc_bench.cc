@@ -1,12 +1,14 @@
 // One PC-NMOL step (linearization, condensing, QP) timed over the states of
 // a recorded closed-loop run on the paper plant (rest to 3.5 m, 60 s,
 // Np = 30, Nu = 2, every bound of the paper), for both QP backends, and
-// each backend alone on the QPs of that run.
+// each backend alone on the QPs of that run; Hildreth with its polish (the
+// default) and with the sweeps alone.
 //
 // Besides Google Benchmark's mean time per step, every step is timed on
 // its own (steady_clock) and reported as counters: median_us and p99_us
 // over all steps, qp_median_us and qp_p99_us over the steps that solved a
-// QP, capped (share of QPs stopped at the iteration cap), qp_share, and
+// QP, capped (share of QPs stopped at the iteration cap; in the step
+// benchmark also those that fell back to the exact plan), qp_share, and
 // allocs (heap allocations per step; glibc builds only).
 //
 //   build-*/mpc_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -35,16 +37,17 @@ using bench::Sample;
 using testing::heap_allocations;
 using testing::OwnedQp;
 
-PcNmolConfig paper_config(QpBackend backend) {
+PcNmolConfig paper_config(QpBackend backend, bool polish = true) {
   PcNmolConfig c;
   c.model = paper_model();
   c.qp_solver = backend;
+  c.hildreth_polish = polish;
   return c;
 }
 
-void BM_PcNmolStep(benchmark::State& state, QpBackend backend) {
+void BM_PcNmolStep(benchmark::State& state, QpBackend backend, bool polish) {
   const std::vector<Sample>& run = recorded_run();
-  PcNmolController controller(paper_config(backend));
+  PcNmolController controller(paper_config(backend, polish));
   std::vector<double> all_us, qp_us;
   all_us.reserve(1 << 20);
   qp_us.reserve(1 << 20);
@@ -64,7 +67,7 @@ void BM_PcNmolStep(benchmark::State& state, QpBackend backend) {
     if (all_us.size() < all_us.capacity()) all_us.push_back(us);
     if (controller.last_step_solved_qp()) {
       ++qps;
-      if (out.status == SolveStatus::kApproximate) ++capped;
+      if (out.status == SolveStatus::kApproximate || out.status == SolveStatus::kFallback) ++capped;
       if (qp_us.size() < qp_us.capacity()) qp_us.push_back(us);
     }
     ++steps;
@@ -104,9 +107,11 @@ const std::vector<OwnedQp>& captured_qps() {
 }
 
 // A backend alone (factorization and solve, cold start) on the run's QPs.
-void BM_QpSolve(benchmark::State& state, QpBackend backend) {
+void BM_QpSolve(benchmark::State& state, QpBackend backend, bool polish) {
   const std::vector<OwnedQp>& qps = captured_qps();
-  auto solver = make_qp_solver(backend);
+  HildrethSettings hildreth;
+  hildreth.polish = polish;
+  auto solver = make_qp_solver(backend, hildreth);
   QpResult result;
   std::vector<double> us_list;
   us_list.reserve(1 << 20);
@@ -132,10 +137,13 @@ void BM_QpSolve(benchmark::State& state, QpBackend backend) {
   state.counters["qps"] = static_cast<double>(qps.size());
 }
 
-BENCHMARK_CAPTURE(BM_PcNmolStep, active_set, QpBackend::kActiveSet);
-BENCHMARK_CAPTURE(BM_PcNmolStep, hildreth, QpBackend::kHildreth);
-BENCHMARK_CAPTURE(BM_QpSolve, active_set, QpBackend::kActiveSet);
-BENCHMARK_CAPTURE(BM_QpSolve, hildreth, QpBackend::kHildreth);
+// hildreth: with the polish (the default); hildreth_sweeps: the sweeps alone.
+BENCHMARK_CAPTURE(BM_PcNmolStep, active_set, QpBackend::kActiveSet, true);
+BENCHMARK_CAPTURE(BM_PcNmolStep, hildreth, QpBackend::kHildreth, true);
+BENCHMARK_CAPTURE(BM_PcNmolStep, hildreth_sweeps, QpBackend::kHildreth, false);
+BENCHMARK_CAPTURE(BM_QpSolve, active_set, QpBackend::kActiveSet, true);
+BENCHMARK_CAPTURE(BM_QpSolve, hildreth, QpBackend::kHildreth, true);
+BENCHMARK_CAPTURE(BM_QpSolve, hildreth_sweeps, QpBackend::kHildreth, false);
 
 }  // namespace
 }  // namespace auvdive
