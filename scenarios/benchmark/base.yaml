@@ -9,7 +9,7 @@
 name: benchmark
 plant:
   type: mujoco
-  model: ../../models/dolphin_mk2.xml
+  model: models/dolphin_mk2.xml
   timestep: 0.001
   integrator: euler
 vehicle:

@@ -287,7 +287,7 @@ DepthBound lqg_depth_bound(const Scenario& s) {
   if (calm) {
     // no disturbance: a tiny one keeps the filter equation regular
     p.G = Eigen::MatrixXd::Identity(4, 4);
-    p.W = 1e-16 * Eigen::MatrixXd::Identity(4, 4);
+    p.W = 1e-10 * Eigen::MatrixXd::Identity(4, 4);
   } else {
     r.heave = fit_shaping_filter(spectra.omega, spectra.heave);
     r.pitch = fit_shaping_filter(spectra.omega, spectra.pitch);

@@ -1,0 +1,67 @@
+// The benchmark's LQG bound: the analytic wave-load spectrum against the
+// time-domain Morison load of one realization, and the bound's ordering.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "src/sim/benchmark.h"
+#include "src/sim/ocean_setup.h"
+
+namespace auvdive {
+namespace {
+
+Scenario sea_state_3(double heading_deg) {
+  return parse_scenario(
+      "waves: {spectrum: pierson-moskowitz, significant_height: 0.88, peak_period: 7.5, "
+      "encounter_angle_deg: " +
+          std::to_string(heading_deg) +
+          ", seed: 3}\nreference: {depth: 3.5}\nsensors: {depth_noise_std: 0.01, "
+          "pitch_noise_std_deg: 0.1}\n",
+      "test");
+}
+
+// The spectra's variances against the load the paper plant is given along
+// an hour of one realization (drag included: a few per cent).
+TEST(WaveLoadSpectra, VarianceEqualsTheTimeDomainLoadOfARealization) {
+  for (double heading : {0.0, 45.0, 135.0}) {
+    const Scenario s = sea_state_3(heading);
+    const LoadSpectra sp = wave_load_spectra(s, 3.5);
+    double vz = 0, vm = 0;
+    for (size_t i = 0; i < sp.omega.size(); ++i) {
+      vz += sp.heave[i] * sp.d_omega;
+      vm += sp.pitch[i] * sp.d_omega;
+    }
+    const WaveLoadFn load = paper_plant_wave_load(s, make_wave_field(s));
+    double sz = 0, sm = 0;
+    const int n = 36000;  // an hour at 0.1 s
+    for (int k = 0; k < n; ++k) {
+      const Vector2 f = load(0.1 * k, Vector4(0, 0, 3.5, 0));
+      sz += f(0) * f(0);
+      sm += f(1) * f(1);
+    }
+    EXPECT_NEAR(std::sqrt(sz / n), std::sqrt(vz), 0.05 * std::sqrt(vz)) << heading;
+    EXPECT_NEAR(std::sqrt(sm / n), std::sqrt(vm), 0.05 * std::sqrt(vm)) << heading;
+  }
+}
+
+TEST(LqgDepthBound, OrderedByNoiseWavesAndDeflection) {
+  const Scenario s = sea_state_3(45);
+  const DepthBound b = lqg_depth_bound(s);
+  EXPECT_GT(b.depth_rmse, 0);
+  // the unlimited controller does at least as well as the deflection-limited one
+  EXPECT_LE(b.depth_rmse, b.depth_rmse_deflection);
+  EXPECT_GT(b.rho_deflection, b.rho);
+  // a rougher sea or noisier sensors cannot help
+  const DepthBound rough =
+      lqg_depth_bound(with_overrides(s, {{"waves.significant_height", "1.9"}}, "test"));
+  EXPECT_GT(rough.depth_rmse_deflection, b.depth_rmse_deflection);
+  const DepthBound noisy =
+      lqg_depth_bound(with_overrides(s, {{"sensors.depth_noise_std", "0.05"}}, "test"));
+  EXPECT_GT(noisy.depth_rmse, b.depth_rmse);
+  // in calm water only the sensor noise is left: far below the sea's bound
+  const DepthBound calm = lqg_depth_bound(with_overrides(s, {{"waves.spectrum", "none"}}, "test"));
+  EXPECT_LT(calm.depth_rmse, 0.1 * b.depth_rmse);
+}
+
+}  // namespace
+}  // namespace auvdive
