@@ -595,43 +595,58 @@ bool write_benchmark_figures(const BenchmarkSuite& suite, const ordered_json& b,
                              const std::vector<std::vector<std::vector<SweepRecords>>>& records,
                              const std::string& dir, std::string* error) {
   report::Figure rmse;
-  rmse.title = "Depth RMSE against sea state (" + suite.version + ")";
-  rmse.xlabel = "significant wave height [m]";
+  rmse.title = "Depth RMSE by sea state";
+  rmse.xlabel = "sea state";
+  for (const auto& s : suite.sea_states) {
+    rmse.xlabel += " " + std::to_string(s.number) + ": Hs " + number_text(s.significant_height) +
+                   " m" + (&s == &suite.sea_states.back() ? "" : ",");
+  }
   rmse.height = 600;
   report::Panel p;
-  p.title = "mean over headings, depths and seeds; bars: 95 % CI over the seeds";
+  p.title =
+      "mean over headings, depths and seeds, bars: 95 % CI over the seeds (" + suite.version + ")";
   p.ylabel = "depth RMSE [m]";
   p.log_y = true;
+  const double nc = static_cast<double>(controllers.size());
   for (size_t ci = 0; ci < controllers.size(); ++ci) {
     report::Series line;
     line.label = controllers[ci].name;
     line.color = static_cast<int>(ci);
+    const double offset = (static_cast<double>(ci) - 0.5 * (nc - 1)) * 0.04;
     for (const auto& s : suite.sea_states) {
       const auto& d = b["results"][controllers[ci].name][s.name]["depth_rmse"];
       if (!d["mean"].is_number()) continue;
-      line.x.push_back(s.significant_height);
+      line.x.push_back(s.number + offset);
       line.y.push_back(d["mean"].get<double>());
       if (d["ci95_low"].is_number()) {
         report::Series bar;
         bar.color = line.color;
-        bar.x = {s.significant_height, s.significant_height};
-        bar.y = {std::max(1e-4, d["ci95_low"].get<double>()), d["ci95_high"].get<double>()};
+        bar.x = {s.number + offset, s.number + offset};
+        bar.y = {std::max(1e-3, d["ci95_low"].get<double>()), d["ci95_high"].get<double>()};
         p.series.push_back(bar);
       }
     }
     p.series.push_back(line);
   }
-  report::Series lqg;
-  lqg.label = "LQG bound";
-  lqg.dashed = true;
-  lqg.color = static_cast<int>(controllers.size());
-  for (const auto& s : suite.sea_states) {
-    const auto& v = b["bound"]["by_sea_state"][s.name]["depth_rmse"];
-    if (!v.is_number()) continue;
-    lqg.x.push_back(s.significant_height);
-    lqg.y.push_back(v.get<double>());
+  for (int k = 0; k < 2; ++k) {
+    report::Series lqg;
+    lqg.label = k == 0 ? "LQG bound" : "LQG bound, deflection-limited";
+    lqg.dashed = true;
+    lqg.color = static_cast<int>(controllers.size()) + k;
+    for (const auto& s : suite.sea_states) {
+      const auto& v =
+          b["bound"]["by_sea_state"][s.name][k == 0 ? "depth_rmse" : "depth_rmse_deflection"];
+      if (!v.is_number()) continue;
+      lqg.x.push_back(s.number);
+      lqg.y.push_back(v.get<double>());
+    }
+    p.series.push_back(lqg);
   }
-  p.series.push_back(lqg);
+  // room on both sides for the bars (draws nothing)
+  report::Series room;
+  room.x = {suite.sea_states.front().number - 0.3, suite.sea_states.back().number + 0.3};
+  room.y = {NAN, NAN};
+  p.series.push_back(room);
   rmse.panels.push_back(p);
 
   report::Figure dist;

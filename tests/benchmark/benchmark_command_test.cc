@@ -171,6 +171,10 @@ TEST_F(BenchmarkCommand, OneThreadGivesTheSameLeaderboard) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(reproducible(one), reproducible(*two_));
   EXPECT_EQ(markdown_before_timing(one), markdown_before_timing(*two_));
+  // the figures hold no timing: byte for byte
+  for (const char* f : {"figures/depth_rmse_by_sea_state.png", "figures/depth_rmse_runs.png"}) {
+    EXPECT_EQ(read_file(one / f), read_file(*two_ / f)) << f;
+  }
   fs::remove_all(one);
 }
 
