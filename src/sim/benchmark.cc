@@ -595,7 +595,7 @@ bool write_benchmark_figures(const BenchmarkSuite& suite, const ordered_json& b,
                              const std::vector<std::vector<std::vector<SweepRecords>>>& records,
                              const std::string& dir, std::string* error) {
   report::Figure rmse;
-  rmse.title = "Depth RMSE by sea state";
+  rmse.title = "Depth RMSE";
   rmse.xlabel = "sea state";
   for (const auto& s : suite.sea_states) {
     rmse.xlabel += " " + std::to_string(s.number) + ": Hs " + number_text(s.significant_height) +
@@ -603,8 +603,7 @@ bool write_benchmark_figures(const BenchmarkSuite& suite, const ordered_json& b,
   }
   rmse.height = 600;
   report::Panel p;
-  p.title =
-      "mean over headings, depths and seeds, bars: 95 % CI over the seeds (" + suite.version + ")";
+  p.title = "by sea state: mean over headings, depths and seeds; bars: 95 % CI over the seeds";
   p.ylabel = "depth RMSE [m]";
   p.log_y = true;
   const double nc = static_cast<double>(controllers.size());
