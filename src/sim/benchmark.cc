@@ -439,7 +439,7 @@ ordered_json benchmark_leaderboard(
   for (size_t ci = 0; ci < controllers.size(); ++ci) {
     ordered_json per = ordered_json::object();
     for (size_t si = 0; si < suite.sea_states.size(); ++si) {
-      long runs = 0, failed = 0, pitch_runs = 0, pitch_samples = 0, depth_runs = 0;
+      long runs = 0, failed = 0, pitch_runs = 0, pitch_samples = 0, depth_runs = 0, timed = 0;
       double max_pitch = 0, travel = 0, rate_use = 0, time = 0;
       std::vector<double> seed_sum(suite.seeds, 0.0), seed_n(suite.seeds, 0.0);
       double rate_limit = 0;
@@ -464,6 +464,7 @@ ordered_json benchmark_leaderboard(
             travel += 0.5 * (metric_of(rec, "bow_travel") + metric_of(rec, "stern_travel"));
             time += t;
             rate_use += 0.5 * (metric_of(rec, "bow_rate_rms") + metric_of(rec, "stern_rate_rms"));
+            ++timed;
           }
         }
       }
@@ -483,7 +484,6 @@ ordered_json benchmark_leaderboard(
         var /= means.size() - 1;
         half = t975(static_cast<long>(means.size()) - 1) * std::sqrt(var / means.size());
       }
-      const long timed = runs - 0;
       ordered_json r;
       r["runs"] = runs;
       r["failed_runs"] = failed;
