@@ -58,6 +58,9 @@ PcNmolController::PcNmolController(PcNmolConfig config)
   if (!(hildreth.relaxation > 0.0 && hildreth.relaxation < 2.0)) {
     throw std::invalid_argument("pc-nmol: hildreth_relaxation must be in (0, 2)");
   }
+  if (!(cfg_.pitch_weight_scale > 0.0) || !std::isfinite(cfg_.pitch_weight_scale)) {
+    throw std::invalid_argument("pc-nmol: pitch_weight_scale must be finite and positive");
+  }
   solver_ = make_qp_solver(cfg_.qp_solver, hildreth);
   if (cfg_.qp_solver == QpBackend::kHildreth) exact_ = std::make_unique<ActiveSetSolver>();
 
@@ -103,6 +106,14 @@ void PcNmolController::reset() {
   qp_solved_ = false;
   plan_.setZero();
   rows_ = 0;
+}
+
+void PcNmolController::set_disturbance_forecast(
+    const Eigen::Matrix<double, 4, Eigen::Dynamic>* increments) {
+  if (increments != nullptr && increments->cols() < spec_.horizon) {
+    throw std::invalid_argument("pc-nmol: the disturbance forecast is shorter than the horizon");
+  }
+  forecast_ = increments;
 }
 
 QpProblem PcNmolController::last_qp() const {
@@ -235,6 +246,13 @@ ControlOutput PcNmolController::step(const ControlInput& in) {
   // 2. Condense the prediction; free response and reference preview.
   condense_prediction(lin, model.B, model.C, &pred_);
   auvdive::free_response(pred_, in.x_hat, u_prev, free_);
+  if (forecast_ != nullptr) {  // the disturbance's response through the same transition
+    Vector4 e = Vector4::Zero();
+    for (int i = 0; i < spec_.horizon; ++i) {
+      e = lin.A * e + forecast_->col(i);
+      free_.segment<2>(2 * i).noalias() += model.C * e;
+    }
+  }
   stack_reference(spec_, *in.reference, in.t, y_ref_);
   if (!y_ref_.allFinite() || !free_.allFinite()) return fallback(in);
 
@@ -253,7 +271,26 @@ ControlOutput PcNmolController::step(const ControlInput& in) {
   const Eigen::MatrixXd& Theta = pred_.Theta;
   const double q = spec_.output_weight, r = spec_.input_weight;
   free_ -= y_ref_;  // tracking error of the free response (restored below)
-  for (int a = 0; a < num_moves_; ++a) {
+  if (cfg_.pitch_weight_scale != 1.0) {
+    // Q = q diag(1, s, 1, s, ...): the same sums with the pitch rows scaled
+    const double s = cfg_.pitch_weight_scale;
+    const int outputs = spec_.num_outputs();
+    for (int a = 0; a < num_moves_; ++a) {
+      for (int b = 0; b <= a; ++b) {
+        double sum = 0.0;
+        for (int i = 0; i < outputs; ++i) {
+          sum += (i % 2 == 1 ? s : 1.0) * Theta(i, a) * Theta(i, b);
+        }
+        const double e = 2.0 * q * sum + (a == b ? 2.0 * r : 0.0);
+        E_(a, b) = e;
+        E_(b, a) = e;
+      }
+      double f = 0.0;
+      for (int i = 0; i < outputs; ++i) f += (i % 2 == 1 ? s : 1.0) * Theta(i, a) * free_[i];
+      F_[a] = 2.0 * q * f;
+    }
+  }
+  for (int a = 0; a < num_moves_ && cfg_.pitch_weight_scale == 1.0; ++a) {
     for (int b = 0; b <= a; ++b) {
       const double e = 2.0 * q * Theta.col(a).dot(Theta.col(b)) + (a == b ? 2.0 * r : 0.0);
       E_(a, b) = e;

@@ -80,6 +80,9 @@ struct PcNmolConfig {
   // solved a QP), shifted one step along the horizon, instead of from zero.
   bool hildreth_warm_start = true;
   double soft_penalty = 1e4;  // exact L1 penalty per m or rad of output violation
+  // The pitch rows' weight relative to the depth rows' (Q = output_weight
+  // diag(1, pitch_weight_scale) per step; 1 is the paper's Q = q I).
+  double pitch_weight_scale = 1.0;
 };
 
 // Parses "active-set" and "hildreth" (the scenario's controller.qp_solver);
@@ -94,6 +97,15 @@ class PcNmolController final : public Controller {
   ControlOutput step(const ControlInput& in) override;
 
   const PcNmolConfig& config() const { return cfg_; }
+
+  // Offset-free use (controllers/mpc/offset_free_pc_nmol.h): the state
+  // increments of a disturbance forecast, column i entering x(k+i+1) (at
+  // least Np columns), are run through the step's linearized transition
+  // and added to the free response of every following step(). The matrix
+  // must outlive those steps. nullptr (the default) predicts with no
+  // disturbance, as the paper does. Throws std::invalid_argument for fewer
+  // than Np columns.
+  void set_disturbance_forecast(const Eigen::Matrix<double, 4, Eigen::Dynamic>* increments);
 
   // What the last step built (valid until the next step or reset).
   // The condensed prediction about the linearization point.
@@ -163,6 +175,7 @@ class PcNmolController final : public Controller {
   bool qp_solved_previous_ = false;
   Eigen::VectorXd dual_start_;
   Vector4 x_previous_ = Vector4::Zero();
+  const Eigen::Matrix<double, 4, Eigen::Dynamic>* forecast_ = nullptr;
 };
 
 }  // namespace auvdive

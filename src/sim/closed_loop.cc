@@ -8,6 +8,7 @@
 
 #include "controllers/baseline/pid.h"
 #include "controllers/mpc/npc.h"
+#include "controllers/mpc/offset_free_pc_nmol.h"
 #include "controllers/mpc/pc_nmol.h"
 #include "controllers/observer/observer_factory.h"
 #include "src/physics/mujoco_plant.h"
@@ -71,6 +72,10 @@ std::unique_ptr<Controller> make_controller(const RunModel& m, std::function<Vec
     case ControllerType::kPid:
       return std::make_unique<PidController>(m.pid);
     case ControllerType::kPcNmol:
+      if (m.disturbance.disturbance != DisturbanceModel::kNone) {
+        return std::make_unique<OffsetFreePcNmolController>(m.pc_nmol, m.disturbance,
+                                                            std::move(measured));
+      }
       return std::make_unique<PcNmolController>(m.pc_nmol);
     case ControllerType::kNpc:
       return std::make_unique<NpcController>(m.npc);

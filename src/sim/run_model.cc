@@ -1,6 +1,7 @@
 #include "src/sim/run_model.h"
 
 #include <cmath>
+#include <exception>
 
 #include "src/plant/paper_model.h"
 #include "src/sim/ocean_setup.h"
@@ -71,6 +72,17 @@ RunModel build_run_model(const Scenario& s) {
   m.pc_nmol.horizon.actuator = actuator;
   m.pc_nmol.horizon.outputs = s.constraints.outputs;
   m.pc_nmol.horizon.outputs.pitch_limit -= s.controller.pitch_backoff;
+  m.disturbance = s.controller.disturbance;
+  m.disturbance.model = design;
+  if (m.controller == ControllerType::kPcNmol &&
+      m.disturbance.disturbance != DisturbanceModel::kNone) {
+    // a design that fails its checks is a bad choice of its keys
+    try {
+      design_disturbance_observer(m.disturbance);
+    } catch (const std::exception& e) {
+      throw ScenarioError(s.source + ": controller.disturbance: " + e.what());
+    }
+  }
   m.npc = s.controller.npc;
   m.npc.model = design;
   m.npc.horizon = m.pc_nmol.horizon;

@@ -42,6 +42,7 @@ struct RunModel {
   ControllerType controller = ControllerType::kPid;
   PidConfig pid;
   PcNmolConfig pc_nmol;
+  DisturbanceObserverConfig disturbance;  // kNone: the paper's PC-NMOL
   NpcConfig npc;
   PluginConfig plugin;  // controller type kPlugin: the loaded library and its configuration
 };

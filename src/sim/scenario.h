@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "controllers/baseline/pid.h"
+#include "controllers/mpc/disturbance_observer.h"
 #include "controllers/mpc/npc.h"
 #include "controllers/mpc/pc_nmol.h"
 #include "controllers/observer/observer_factory.h"
@@ -83,6 +84,11 @@ struct ScenarioController {
   PcNmolConfig predictive{.hildreth_relaxation = 1.7};
   NpcConfig npc;  // its solver settings: max_iterations, max_time, tolerance, force_failure
   PidConfig pid;  // its gains
+  // PC-NMOL's disturbance model (controller.disturbance.*): none (the
+  // paper's), or an augmented observer's estimate of the wave load used in
+  // the prediction (controllers/mpc/offset_free_pc_nmol.h). Other
+  // controller types ignore it.
+  DisturbanceObserverConfig disturbance;
   // The predictive controllers constrain |pitch| <= pitch_limit - backoff
   // (constraint tightening: a margin for the physics not being the model);
   // the metrics keep the true limit.

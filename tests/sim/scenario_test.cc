@@ -98,6 +98,36 @@ TEST(Scenario, ResolvedYamlRoundTrips) {
   EXPECT_NEAR(b.reference.pitch, 1 * kDeg, 1e-15);
 }
 
+// PC-NMOL's disturbance model: the keys reach the observer's configuration
+// (degrees for the pitch noise), the paper's controller is the default, and
+// a bad value is an error naming the key.
+TEST(Scenario, DisturbanceModelKeys) {
+  EXPECT_EQ(Scenario{}.controller.disturbance.disturbance, DisturbanceModel::kNone);
+  const Scenario s = parse_scenario(
+      "controller:\n  type: pc-nmol\n  disturbance: {model: wave, frequency: 0.7, damping: 0.2, "
+      "wave_noise: 0.03, pitch_noise_deg: 0.2}\n",
+      "test.yaml");
+  const DisturbanceObserverConfig& d = s.controller.disturbance;
+  EXPECT_EQ(d.disturbance, DisturbanceModel::kWave);
+  EXPECT_EQ(d.wave_frequency, 0.7);
+  EXPECT_EQ(d.wave_damping, 0.2);
+  EXPECT_EQ(d.wave_noise, 0.03);
+  EXPECT_NEAR(d.pitch_noise, 0.2 * kDeg, 1e-15);
+  for (DisturbanceModel m :
+       {DisturbanceModel::kNone, DisturbanceModel::kConstant, DisturbanceModel::kWave}) {
+    EXPECT_EQ(choice_name("controller.disturbance.model", m), disturbance_model_name(m));
+  }
+  std::string e = error_of("controller: {disturbance: {model: kalman}}");
+  EXPECT_NE(e.find("controller.disturbance.model"), std::string::npos) << e;
+  EXPECT_NE(e.find("'none' 'constant' 'wave'"), std::string::npos) << e;
+  e = error_of("controller: {disturbance: {damping: 1.5}}");
+  EXPECT_NE(e.find("controller.disturbance.damping"), std::string::npos) << e;
+  e = error_of("", {parse_override("controller.disturbance.frequency=0")});
+  EXPECT_NE(e.find("controller.disturbance.frequency"), std::string::npos) << e;
+  e = error_of("controller: {disturbance: {modle: wave}}");
+  EXPECT_NE(e.find("controller.disturbance.modle"), std::string::npos) << e;
+}
+
 TEST(Scenario, PaperPlantNeedsTheModelsSamplePeriod) {
   EXPECT_NE(error_of("controller: {period: 0.05}").find("controller.period"), std::string::npos);
 }
