@@ -28,6 +28,11 @@ controller:
   # 1 deg inside the 5 deg bound (without it, 5.4 deg in calm water and
   # 5.9 deg in this sea)
   pitch_backoff_deg: 1
+  # the forecast wave load is beyond what the elevators can give back
+  # (README), so the predicted pitch often breaks its bound whatever the
+  # plan: a softer penalty on that keeps the plan tracking (with the
+  # default 1e4 the depth RMSE after 40 s is 0.52 m, with 100 0.27 m)
+  soft_penalty: 100
   disturbance:
     model: wave
     # 0.838 rad/s (peak period 7.5 s) met 45 deg off a following sea at
