@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "src/sim/metrics.h"
 
@@ -153,6 +154,34 @@ TEST(ClosedLoop, ANonFiniteOutsideCommandStopsTheLoopWithARow) {
   EXPECT_NE(loop.status().find("non-finite"), std::string::npos) << loop.status();
   EXPECT_EQ(loop.rows().size(), 2u);
   EXPECT_FALSE(loop.step());  // stays stopped
+}
+
+}  // namespace
+}  // namespace auvdive
+
+namespace auvdive {
+namespace {
+
+// controller.disturbance.model chooses the offset-free PC-NMOL: the same
+// scenario in a sea commands other elevator angles than the paper's
+// PC-NMOL (and none is the paper's: the same commands as no key at all).
+TEST(ClosedLoop, DisturbanceModelKeyChoosesTheOffsetFreeController) {
+  auto commands = [](const std::vector<Override>& o) {
+    const Scenario s = parse_scenario(
+        "name: t\nduration: 20\nplant: {type: paper}\ncontroller: {type: pc-nmol}\n"
+        "observer: {type: roso}\nwaves: {spectrum: pierson-moskowitz, load_scale: 0.3}\n",
+        "test.yaml", o);
+    const LoopResult r = run_closed_loop(build_run_model(s));
+    EXPECT_TRUE(r.ok) << r.status;
+    std::vector<double> u;
+    for (const LogRow& row : r.rows) u.push_back(row.u_cmd[kBow]);
+    return u;
+  };
+  const std::vector<double> plain = commands({});
+  EXPECT_EQ(commands({parse_override("controller.disturbance.model=none")}), plain);
+  const std::vector<double> wave = commands({parse_override("controller.disturbance.model=wave")});
+  ASSERT_EQ(wave.size(), plain.size());
+  EXPECT_NE(wave, plain);
 }
 
 }  // namespace
