@@ -95,9 +95,10 @@ void register_benchmark(CLI::App& app, int* exit_code) {
       "benchmark",
       "Run the depth-keeping benchmark suite for a list of controllers (resumable) and write "
       "the leaderboard with the LQG lower bound");
-  cmd->add_option("--controllers", args->controllers,
-                  "Comma-separated: pid, pc-nmol, npc, or NAME=KEY=VALUE;KEY=VALUE... "
-                  "(scenario keys); default pid,pc-nmol,npc");
+  cmd->add_option(
+      "--controllers", args->controllers,
+      "Comma-separated: pid, pc-nmol, npc, pc-nmol-wave, or NAME=KEY=VALUE;KEY=VALUE... "
+      "(scenario keys); default pid,pc-nmol,npc");
   cmd->add_option("--out", args->out,
                   "Results directory (default renders/benchmark, renders/benchmark-quick)");
   cmd->add_option("--jobs,-j", args->jobs, "Threads (default: the hardware's)")

@@ -97,6 +97,11 @@ const std::vector<BenchmarkController>& builtin_benchmark_controllers() {
       {"pid", {{"controller.type", "pid"}}},
       {"pc-nmol", {{"controller.type", "pc-nmol"}}},
       {"npc", {{"controller.type", "npc"}, {"controller.npc.max_time", "0"}}},
+      // offset-free PC-NMOL as scenarios/dolphin_sea_state_3_offset_free.yaml sets it up
+      {"pc-nmol-wave",
+       {{"controller.type", "pc-nmol"},
+        {"controller.disturbance.model", "wave"},
+        {"controller.soft_penalty", "100"}}},
   };
   return c;
 }

@@ -301,7 +301,7 @@ TEST(BenchmarkInput, BadControllersAndKeysExitTwoNamingThem) {
   };
   for (const Case& c : std::vector<Case>{
            {"--controllers pid,foo",
-            "unknown controller 'foo'; expected one of: pid, pc-nmol, npc"},
+            "unknown controller 'foo'; expected one of: pid, pc-nmol, npc, pc-nmol-wave"},
            {"--controllers Pid", "'Pid': a controller name is lower-case letters"},
            {"--controllers pid,pid", "'pid' is listed twice"},
            {"--controllers 'x=controller.nope=1'", "--controllers x: controller.nope"},
