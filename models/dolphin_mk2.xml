@@ -36,7 +36,14 @@
   - Hull linear terms (nondimensional Z'w, Z'q, M'w, M'q on 1/2 rho L^n u)
     so that the totals (hull + fins + added-mass Coriolis and Munk terms)
     give the paper's continuous Ac: Zw = -0.400 m', (m + a_x) U + Zq = 0.526 m',
-    Mw = 0.016 I', Mq = -0.403 I', M_theta = -W BG = -0.127 I'.
+    Mw = 0.016 I', Mq = -0.403 I', M_theta = -W BG = -0.127 I'. Mq counts
+    the mast's own pitch damping, its axial drag on its lever,
+    -rho Cd_mast t l U zc^2 = -72 N m s at 3.5 m (l = 2.505 m, zc = -1.75 m),
+    and M'q is set so that `auvdive identify` finds the paper's Mq: the
+    earlier -0.00227249 left the mast out and gave 3.3 % too much damping
+    (119 N m s, of which the mast's 72; the other 47 N m s were not traced).
+  - Added mass is scaled to the wetted hull before every step (the armature
+    here is the submerged value; src/physics/added_mass.h).
   - Cross-flow drag Cd = 0.65 (the paper's Morison value).
 -->
 <mujoco model="dolphin_mk2">
@@ -59,7 +66,7 @@
     <numeric name="hull_frontal_area" data="0.769769"/>
     <numeric name="hull_reference_length" data="5.94"/>
     <!-- Z'w Z'q M'w M'q -->
-    <numeric name="hull_linear_coefficients" data="-0.0403446 -0.0132464 -0.023005 -0.00227249"/>
+    <numeric name="hull_linear_coefficients" data="-0.0403446 -0.0132464 -0.023005 -0.0021707"/>
     <!-- mast: x, base z, top z (z up, body frame) -->
     <numeric name="mast_geometry" data="0 0.499588 3.00459"/>
     <numeric name="mast_section_area" data="0.0225"/>

@@ -50,6 +50,12 @@ double morison_strip_force(double diameter, double dx, double w_rel, double dw_f
   return (inertia + drag) * dx;
 }
 
+double axial_wave_inertia_force(double diameter, double dx, double du_axial, double ca_axial,
+                                double rho) {
+  const double area = 0.25 * M_PI * diameter * diameter;
+  return rho * (1.0 + ca_axial) * area * dx * du_axial;
+}
+
 double submerged_fraction(double depth_below_surface, double radius) {
   if (!(radius > 0.0)) return depth_below_surface > 0.0 ? 1.0 : 0.0;
   const double h = depth_below_surface / radius;

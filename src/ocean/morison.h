@@ -49,6 +49,17 @@ struct HullMotion {
 double morison_strip_force(double diameter, double dx, double w_rel, double dw_fluid,
                            const MorisonCoefficients& c, double rho = kWaterDensity);
 
+// The axial (along the hull) wave inertia on one strip, forward + [N]:
+// the Froude-Krylov force of the undisturbed wave's pressure gradient over
+// the strip's volume, rho A dx du_axial (linear waves: -dp/dx = rho du/dt),
+// plus the strip's share of the body's surge added mass on the fluid's
+// acceleration, rho Ca_axial A dx du_axial, with A = pi D^2 / 4. As for
+// the cross-flow inertia, the body's own acceleration belongs to the body
+// (its added mass is part of the mass matrix), so only the fluid's
+// acceleration du_axial appears here.
+double axial_wave_inertia_force(double diameter, double dx, double du_axial, double ca_axial,
+                                double rho = kWaterDensity);
+
 struct HullLoad {
   double heave_force = 0;   // Z, down + [N]
   double pitch_moment = 0;  // M, nose-up + [N m]; M = -sum(x dZ)

@@ -43,6 +43,19 @@ Hydrodynamics::Hydrodynamics(VehicleParams params, std::shared_ptr<const ocean::
   point_x_.push_back(params_.mast_x);
   point_z_.push_back(0.5 * (params_.mast_base_z + params_.mast_top_z));
   now_.assign(point_x_.size(), ocean::PointKinematics{});
+  double volume = 0, volume_x2 = 0;
+  for (int i = 0; i < n_strips_; ++i) {
+    const double r = 0.5 * params_.strip_diameter[i], x = params_.strip_x[i];
+    const double v = M_PI * r * r * params_.strip_length[i];
+    strip_volume_.push_back(v);
+    strip_volume_x2_.push_back(v * x * x);
+    volume += v;
+    volume_x2 += v * x * x;
+  }
+  inv_volume_ = volume > 0 ? 1.0 / volume : 0.0;
+  inv_volume_x2_ = volume_x2 > 0 ? 1.0 / volume_x2 : 0.0;
+  // The surge added mass as a coefficient on the displaced volume.
+  ca_axial_ = volume > 0 ? params_.added_mass_surge / (params_.water_density * volume) : 0.0;
   // Points on the strip line between two stations take its kinematics.
   for (int p = n_strips_; p < num_points(); ++p) {
     const bool mast = p == n_strips_ + 2;
@@ -63,6 +76,22 @@ Hydrodynamics::Hydrodynamics(VehicleParams params, std::shared_ptr<const ocean::
 
 void Hydrodynamics::reset() {
   window_valid_ = false;
+  exact_valid_ = false;
+}
+
+Hydrodynamics::WettedFractions Hydrodynamics::wetted_fractions(double t, const SnamePose& pose) {
+  const std::vector<ocean::PointKinematics>& k = kinematics(t, pose);
+  const VehicleParams& P = params_;
+  const double c = std::cos(pose.pitch), s = std::sin(pose.pitch);
+  double v = 0, v2 = 0;
+  for (int i = 0; i < n_strips_; ++i) {
+    const double r = 0.5 * P.strip_diameter[i];
+    const double h = pose.depth - P.strip_x[i] * s + P.axis_z * c + k[i].eta;
+    const double f = h >= r ? 1.0 : submerged_circle(r, h).fraction;
+    v += f * strip_volume_[i];
+    v2 += f * strip_volume_x2_[i];
+  }
+  return {std::min(1.0, v * inv_volume_), std::min(1.0, v2 * inv_volume_x2_)};
 }
 
 void Hydrodynamics::sample(double t, const SnamePose& pose,
@@ -120,7 +149,15 @@ const std::vector<ocean::PointKinematics>& Hydrodynamics::kinematics(double t,
                                                                      const SnamePose& pose) {
   if (calm_) return now_;
   if (period_ <= 0.0) {
-    sample(t, pose, &now_);
+    // The same instant and pose as the last call (the plant's added-mass
+    // update, then the step's first evaluation): no second evaluation.
+    if (!(exact_valid_ && t == exact_t_ && pose.x == exact_pose_.x &&
+          pose.depth == exact_pose_.depth && pose.pitch == exact_pose_.pitch)) {
+      sample(t, pose, &now_);
+      exact_valid_ = true;
+      exact_t_ = t;
+      exact_pose_ = pose;
+    }
     return now_;
   }
   // Slide the window [a, b] forward to contain t, predicting the pose at
@@ -205,6 +242,11 @@ HydroLoads Hydrodynamics::compute(const SnamePose& pose, const double fins[2],
     u_water += sub.fraction * a * (k.u * c - k.w * s);
     w_water += sub.fraction * a * w_fluid;
     if (!calm) {
+      // Along the axis: the wave's pressure gradient and the surge added
+      // mass's share of the fluid's acceleration.
+      const double du_axial = k.du * c - k.dw * s;
+      L.axial_wave.X +=
+          sub.fraction * ocean::axial_wave_inertia_force(D, dx, du_axial, ca_axial_, rho);
       // What the waves add: inertia, the change of drag and of buoyancy.
       const double still_drag =
           sub.fraction * ocean::morison_strip_force(D, dx, -w_strip, 0.0, morison, rho);
@@ -213,8 +255,10 @@ HydroLoads Hydrodynamics::compute(const SnamePose& pose, const double fins[2],
       const double dZw = (dZ - still_drag) - dB * c;
       L.wave_heave_force += dZw;
       L.wave_pitch_moment += -x * dZw + dB * s * P.axis_z;
+      L.wave_surge_force += dB * s;
     }
   }
+  L.axial_wave.M = P.axis_z * L.axial_wave.X;
   const double wet = volume > 0 ? wet_volume / volume : 0.0;
   L.hull_submerged_fraction = wet;
   if (wet_volume > 0) {
@@ -234,6 +278,11 @@ HydroLoads Hydrodynamics::compute(const SnamePose& pose, const double fins[2],
   L.added_mass.M = da * u_r * w_r;
   L.axial.X = -0.5 * rho * P.axial_cd * P.frontal_area * wet * u_r * std::abs(u_r);
   L.axial.M = P.axis_z * L.axial.X;
+  if (!calm) {
+    // The change of the axial drag that the water's motion makes.
+    L.wave_surge_force +=
+        L.axial.X + 0.5 * rho * P.axial_cd * P.frontal_area * wet * pose.u * std::abs(pose.u);
+  }
 
   // Mast: buoyancy of the submerged length and its axial drag.
   {
@@ -246,18 +295,27 @@ HydroLoads Hydrodynamics::compute(const SnamePose& pose, const double fins[2],
     const double zc = P.mast_base_z - 0.5 * l;
     const double B = rho_g * P.mast_section_area * l;
     add_buoyancy(B, P.mast_x, zc, &L.buoyancy);
+    const double u_mast = pose.u + pose.q * zc - (k.u * c - k.w * s);
+    const double X =
+        -0.5 * rho * P.mast_axial_cd * P.mast_thickness * l * u_mast * std::abs(u_mast);
+    L.axial.X += X;
+    L.axial.M += zc * X;
     if (!calm) {
       const double l0 =
           length > 0 ? submerged_strut(length, base_depth, c, kMastSmoothing).length : 0.0;
       const double dB = B - rho_g * P.mast_section_area * l0;
       L.wave_heave_force += -dB * c;
       L.wave_pitch_moment += dB * (P.mast_x * c + zc * s);
+      // The mast's Froude-Krylov force along the axis (a thin strut: its
+      // own added mass along its chord is left out).
+      const double Xw = rho * P.mast_section_area * l * (k.du * c - k.dw * s);
+      L.axial_wave.X += Xw;
+      L.axial_wave.M += zc * Xw;
+      const double u_still = pose.u + pose.q * zc;
+      const double X_still =
+          -0.5 * rho * P.mast_axial_cd * P.mast_thickness * l * u_still * std::abs(u_still);
+      L.wave_surge_force += dB * s + (X - X_still);
     }
-    const double u_mast = pose.u + pose.q * zc - (k.u * c - k.w * s);
-    const double X =
-        -0.5 * rho * P.mast_axial_cd * P.mast_thickness * l * u_mast * std::abs(u_mast);
-    L.axial.X += X;
-    L.axial.M += zc * X;
   }
 
   // Elevators: relative flow at each fin, wetted over a depth band.
@@ -280,8 +338,10 @@ HydroLoads Hydrodynamics::compute(const SnamePose& pose, const double fins[2],
   L.total += L.hull_lift;
   L.total += L.added_mass;
   L.total += L.axial;
+  L.total += L.axial_wave;
   L.total += L.fins[0];
   L.total += L.fins[1];
+  L.wave_surge_force += L.axial_wave.X;
   return L;
 }
 

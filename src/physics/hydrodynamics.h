@@ -14,6 +14,8 @@
 //   - the added-mass Coriolis and Munk terms that joint armature (added mass
 //     in world axes, see below) leaves out;
 //   - axial drag of the hull and the mast;
+//   - the axial wave inertia (Froude-Krylov plus the surge added mass's
+//     share) on the strips and the mast (ocean::axial_wave_inertia_force);
 //   - elevator lift and drag (src/physics/fin_lift.h) with the wave orbital
 //     velocity at each fin.
 //
@@ -24,6 +26,9 @@
 // (about 9 % of a_z - a_x at 5 deg of pitch). The velocity terms of
 // body-frame added mass are applied as forces (they need no acceleration):
 //   X += -(a_z - a_x) q w,  Z += -(a_z - a_x) u q,  M += (a_z - a_x) u w.
+// The armature holds the submerged values; the plant scales it to the
+// wetted hull before every step (wetted_fractions below and
+// src/physics/added_mass.h), so a dry hull has none.
 //
 // Wave kinematics change slowly (below 3 rad/s): with a wave update period
 // h > 0 they are sampled at the strips every h seconds, one sample ahead at
@@ -50,11 +55,15 @@ struct HydroLoads {
   BodyWrench hull_lift;   // linear Z'w, Z'q, M'w, M'q terms
   BodyWrench added_mass;  // Coriolis and Munk terms of the added mass
   BodyWrench axial;       // hull and mast axial drag
+  BodyWrench axial_wave;  // axial wave inertia on the strips and the mast (calm: zero)
   BodyWrench fins[2];     // [bow, stern]
   // The part of the hull's load that the waves add (calm water: zero):
   // Morison inertia, the change of cross-flow drag and of buoyancy.
-  double wave_heave_force = 0;         // Z, down + [N]
-  double wave_pitch_moment = 0;        // M, nose-up + [N m]
+  double wave_heave_force = 0;   // Z, down + [N]
+  double wave_pitch_moment = 0;  // M, nose-up + [N m]
+  // Along the hull axis (X, forward +): the axial wave inertia and the
+  // change of the axial drag and of the buoyancy's axial component [N].
+  double wave_surge_force = 0;
   double hull_submerged_fraction = 0;  // by volume
   double mast_submerged_length = 0;    // [m]
   double fin_alpha[2] = {0, 0};        // effective angles of attack [rad]
@@ -94,6 +103,18 @@ class Hydrodynamics {
   std::vector<ocean::PointKinematics> exact_kinematics(double t, const SnamePose& pose) const;
   int num_points() const { return static_cast<int>(point_x_.size()); }
 
+  // How much of the hull's added mass is wet at time t and a pose, from
+  // the strips' circle-segment submergence under the local wave surface:
+  // `volume` weights each strip by its volume (heave and surge added
+  // mass), `pitch` by its volume times x^2 (pitch added inertia about the
+  // origin). 1 submerged, 0 dry. Uses (and advances) the same sampled
+  // kinematics as loads(), so calling it before the step costs no wave
+  // evaluation.
+  struct WettedFractions {
+    double volume = 1, pitch = 1;
+  };
+  WettedFractions wetted_fractions(double t, const SnamePose& pose);
+
  private:
   struct Sample {
     double t = 0;
@@ -111,6 +132,11 @@ class Hydrodynamics {
   // Sample points, SNAME body frame.
   std::vector<double> point_x_, point_z_;
   int n_strips_;
+  // Strip volumes and their second moments about the origin, and the
+  // reciprocals of their sums (wetted_fractions).
+  std::vector<double> strip_volume_, strip_volume_x2_;
+  double inv_volume_ = 0, inv_volume_x2_ = 0;
+  double ca_axial_ = 0;  // surge added mass / (rho * hull volume)
   // Fins and mast whose kinematics are interpolated along the hull's strip
   // line (index of the strip aft of them and the weight of the one ahead);
   // the others are evaluated on their own.
@@ -123,6 +149,10 @@ class Hydrodynamics {
   // The interpolation window [a.t, b.t] and the interpolated kinematics.
   Sample a_, b_;
   bool window_valid_ = false;
+  // With exact kinematics (period 0): the instant and pose of now_.
+  bool exact_valid_ = false;
+  double exact_t_ = 0;
+  SnamePose exact_pose_;
   std::vector<ocean::PointKinematics> now_;
   HydroLoads last_;
 };

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "src/physics/added_mass.h"
 #include "src/physics/mujoco_warnings.h"
 #include "src/plant/actuator.h"
 
@@ -113,7 +114,15 @@ void MujocoPlant::reset(const Vector4& x0) {
   hydro_->reset();
   failure_.clear();
   take_mujoco_warning();
+  follow_wetted_hull(0.0);
   mj_forward(m, d);
+}
+
+void MujocoPlant::follow_wetted_hull(double dt) {
+  if (!registration_) return;  // MuJoCo alone: the armature as modelled
+  const WettedAddedMass a =
+      wetted_added_mass(params(), hydro_->wetted_fractions(data_->time, pose()));
+  set_wetted_added_mass(params(), a, dt, model_.get(), data_.get());
 }
 
 void MujocoPlant::set_pose(const SnamePose& p, const Vector2& fin_angles) {
@@ -129,6 +138,7 @@ void MujocoPlant::set_pose(const SnamePose& p, const Vector2& fin_angles) {
   thrust_ff_ = trim_thrust(p);
   thrust_integral_ = 0.0;
   hydro_->reset();
+  follow_wetted_hull(0.0);
   mj_forward(model_.get(), d);
 }
 
@@ -136,6 +146,11 @@ Vector2 MujocoPlant::fins() const {
   const VehicleParams& p = params();
   return {fin_deflection_from_hinge(data_->qpos[p.fins[kBowFin].joint_qpos]),
           fin_deflection_from_hinge(data_->qpos[p.fins[kSternFin].joint_qpos])};
+}
+
+std::span<const char* const> MujocoPlant::plant_log_columns() {
+  static constexpr const char* kColumns[] = {"wave_surge_force"};
+  return kColumns;
 }
 
 Vector2 MujocoPlant::wave_load() const {
@@ -172,6 +187,7 @@ bool MujocoPlant::step(const Vector2& u_cmd) {
   // The time this step reaches, read now: on a bad qacc MuJoCo resets the
   // data (time included) inside mj_step.
   const double t_after = d->time + dt;
+  follow_wetted_hull(dt);
   mj_step(m, d);
   check_health(t_after);
   if (!failure_.empty()) return false;

@@ -85,6 +85,10 @@ class MujocoPlant final : public Plant {
   Vector2 applied_input() const override { return applied_; }
   Vector2 wave_load() const override;
   std::string failure() const override { return failure_; }
+  // wave_surge_force: the waves' axial load (HydroLoads::wave_surge_force).
+  static std::span<const char* const> plant_log_columns();
+  std::span<const char* const> log_columns() const override { return plant_log_columns(); }
+  void log_values(double* out) const override { out[0] = hydro_->last().wave_surge_force; }
   std::span<const double> configuration() const override {
     return {data_->qpos, static_cast<size_t>(model_->nq)};
   }
@@ -110,6 +114,10 @@ class MujocoPlant final : public Plant {
   // which resets the data on a bad qacc) left the state unusable.
   void check_health(double t_after);
   double trim_thrust(const SnamePose& pose) const;
+  // Scales the hull's added mass (armature) to its wetted part at the
+  // current pose, with the energy correction for a step of dt
+  // (src/physics/added_mass.h; dt = 0 after a reset or a jump).
+  void follow_wetted_hull(double dt);
 
   MujocoPlantConfig config_;
   ModelPtr model_;

@@ -40,6 +40,11 @@ class Plant {
   // (SNAME: force down +, moment nose-up +; N and N m).
   virtual Vector2 wave_load() const = 0;
   virtual std::string failure() const = 0;
+  // The plant's own log columns after the common ones (at most
+  // kMaxPlantLogColumns; the paper plant has none), and their values now.
+  virtual std::span<const char* const> log_columns() const { return {}; }
+  virtual void log_values(double* out) const { (void)out; }
+  static constexpr int kMaxPlantLogColumns = 4;
   // The generalized coordinates a renderer replays (MuJoCo's qpos); empty
   // for a plant with nothing to draw.
   virtual std::span<const double> configuration() const { return {}; }

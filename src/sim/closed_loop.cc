@@ -1,5 +1,6 @@
 #include "src/sim/closed_loop.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -120,6 +121,9 @@ void ClosedLoop::measure_and_estimate() {
   row.fins = plant_->fins();
   row.u_applied = plant_->applied_input();
   row.wave = plant_->wave_load();
+  row.n_plant =
+      std::min(static_cast<int>(plant_->log_columns().size()), Plant::kMaxPlantLogColumns);
+  if (row.n_plant > 0) plant_->log_values(row.plant.data());
   row.ref = model_.reference(row.t);
   row.y = sensors_->measure(row.x);
   row.x_hat = observer_->estimate(row.y);

@@ -8,6 +8,7 @@
 // sample after each. It knows the parts only by their interfaces.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -32,6 +33,9 @@ struct LogRow {
   Vector2 fins = Vector2::Zero();   // actual [bow, stern] at t
   Vector2 ref = Vector2::Zero();    // [depth_ref, pitch_ref]
   Vector2 wave = Vector2::Zero();   // [Z, M]
+  // The plant's own columns (Plant::log_columns), n_plant of them.
+  std::array<double, Plant::kMaxPlantLogColumns> plant{};
+  int n_plant = 0;
   Vector4 x_cmp = Vector4::Constant(std::numeric_limits<double>::quiet_NaN());  // compare observer
   Vector2 u_applied = Vector2::Zero();  // applied over [k-1, k) (plant.applied_input())
   SolveStatus status = SolveStatus::kOptimal;

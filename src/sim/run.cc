@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "controllers/dive_model/units.h"
+#include "src/physics/mujoco_plant.h"
 #include "src/report/output_file.h"
 #include "src/report/plot.h"
 #include "src/sim/ocean_setup.h"
@@ -16,11 +17,14 @@ namespace auvdive {
 
 namespace fs = std::filesystem;
 
-std::string log_csv_header() {
-  return "t,depth,pitch,heave_vel,pitch_rate,depth_est,pitch_est,heave_vel_est,pitch_rate_est,"
-         "depth_meas,pitch_meas,bow_cmd,stern_cmd,bow,stern,depth_ref,pitch_ref,"
-         "wave_heave_force,wave_pitch_moment,qp_iterations,qp_status,max_violation,"
-         "cmp_heave_vel_est,cmp_pitch_rate_est\n";
+std::string log_csv_header(std::span<const char* const> plant_columns) {
+  std::string h =
+      "t,depth,pitch,heave_vel,pitch_rate,depth_est,pitch_est,heave_vel_est,pitch_rate_est,"
+      "depth_meas,pitch_meas,bow_cmd,stern_cmd,bow,stern,depth_ref,pitch_ref,"
+      "wave_heave_force,wave_pitch_moment,qp_iterations,qp_status,max_violation,"
+      "cmp_heave_vel_est,cmp_pitch_rate_est";
+  for (const char* c : plant_columns) h += std::string(",") + c;
+  return h + "\n";
 }
 
 std::string log_csv_row(const LogRow& r) {
@@ -33,7 +37,16 @@ std::string log_csv_row(const LogRow& r) {
                 r.u_cmd[kBow], r.u_cmd[kStern], r.fins[kBow], r.fins[kStern], r.ref[0], r.ref[1],
                 r.wave[0], r.wave[1], r.iterations, solve_status_name(r.status), r.max_violation,
                 r.x_cmp[kHeaveVel], r.x_cmp[kPitchRate]);
-  return buf;
+  std::string line(buf);
+  if (r.n_plant > 0) {
+    line.pop_back();  // the newline
+    for (int i = 0; i < r.n_plant; ++i) {
+      std::snprintf(buf, sizeof buf, ",%.10g", r.plant[i]);
+      line += buf;
+    }
+    line += '\n';
+  }
+  return line;
 }
 
 namespace {
@@ -241,7 +254,9 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
     scenario_yaml = scenario_to_yaml(resolved);
     failures.attempt([&] { write_output_file(opt.out_dir + "/scenario.yaml", scenario_yaml); });
     log.open(opt.out_dir + "/log.csv");
-    log.write(log_csv_header());
+    log.write(log_csv_header(s.plant.type == PlantType::kMujoco
+                                 ? physics::MujocoPlant::plant_log_columns()
+                                 : std::span<const char* const>{}));
   }
 
   // plants with something to draw also record the trajectory (their

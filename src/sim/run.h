@@ -48,7 +48,8 @@ double wall_clock_limit(const Scenario& s);
 nlohmann::json make_summary(const Scenario& s, const LoopResult& loop, const Metrics& m);
 
 // The header and one row of log.csv (shared by writers and tests).
-std::string log_csv_header();
+// The plant's own columns (Plant::log_columns) follow the common ones.
+std::string log_csv_header(std::span<const char* const> plant_columns = {});
 std::string log_csv_row(const LogRow& r);
 
 // The standard figures of a run into dir/figures; returns false and the

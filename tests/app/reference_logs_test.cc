@@ -6,6 +6,9 @@
 //   paper_depth_keeping.yaml as it is, with the PID, with the Taylor
 //   linearization, with quasi-LPV and FOSO; paper_observers.yaml; and the
 //   MuJoCo main job dolphin_sea_state_3.yaml.
+// The main job's pin changed on purpose with issue 15 (vertical plane):
+// added mass scaled to the wetted hull, the wave surge force and its log
+// column wave_surge_force, M'q calibrated with the mast's damping.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -65,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(
         Pinned{"paper_observers", "scenarios/paper_observers.yaml",
                "1b50121ed38ed162318765ea663f9b0c651be3b20d73380404e460199e45641b"},
         Pinned{"mujoco_main_job", "scenarios/dolphin_sea_state_3.yaml",
-               "de5a2fb432ac9894905ee5d8cdfe148b1114d04197813697425e754a6124eb3c"}),
+               "fe99477102787369e641f52e9b4c7cb3d592a5cf3fa0f8720cc37453822fc95b"}),
     [](const ::testing::TestParamInfo<Pinned>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -231,3 +231,41 @@ TEST(MorisonTest, MismatchedStripsAreRejected) {
 
 }  // namespace
 }  // namespace auvdive::ocean
+
+namespace auvdive::ocean {
+namespace {
+
+TEST(MorisonTest, AxialWaveInertiaOnACylinderMatchesTheClosedForm) {
+  // A uniform cylinder of length L at depth d in a regular wave at heading
+  // beta: X = rho (1 + Ca) A int du dx with du = -a w^2 e^{-kd} cos(beta)
+  // sin(w t - k cos(beta) x + phi), i.e.
+  // X = -rho (1 + Ca) A a w^2 e^{-kd} cos(beta) (2 sin(kc L/2) / kc) sin(w t + phi).
+  const double L = 5.94, D = 0.99, d = 3.5, a = 0.4, ca = 0.05;
+  const HullStrips cyl = make_hull_strips(L, D, 60);
+  for (double heading : {0.0, M_PI / 4, M_PI}) {
+    for (double omega : {0.6, 1.2, 2.0}) {
+      const auto wave = WaveField::regular(a, omega, heading, 0.3);
+      const double k = omega * omega / kGravity, kc = k * std::cos(heading);
+      const double span = std::abs(kc) > 1e-12 ? 2.0 * std::sin(0.5 * kc * L) / kc : L;
+      const double A = M_PI / 4 * D * D;
+      const double amp =
+          kRho * (1 + ca) * A * a * omega * omega * std::exp(-k * d) * std::cos(heading) * span;
+      double max_err = 0;
+      for (double t = 0; t < 10; t += 0.37) {
+        double X = 0;
+        for (std::size_t j = 0; j < cyl.x.size(); ++j) {
+          PointKinematics kin;
+          const double depth = d;
+          wave->kinematics(t, &cyl.x[j], nullptr, &depth, 1, &kin);
+          X += axial_wave_inertia_force(D, cyl.dx[j], kin.du, ca);
+        }
+        max_err = std::max(max_err, std::abs(X - (-amp * std::sin(omega * t + 0.3))));
+      }
+      EXPECT_LT(max_err, 2e-3 * std::abs(amp) + 1e-9)
+          << "heading " << heading << " omega " << omega;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace auvdive::ocean

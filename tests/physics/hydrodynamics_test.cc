@@ -194,3 +194,56 @@ TEST(StillWater, CalmLoadsHaveNoWavePartAndDampHeave) {
 
 }  // namespace
 }  // namespace auvdive::physics
+
+namespace auvdive::physics {
+namespace {
+
+TEST(WaveSurgeForce, LongWaveGivesDisplacedMassPlusSurgeAddedMassTimesTheWaterAcceleration) {
+  // A long regular wave (k L = 0.15) on the hull at rest and level: the
+  // water's axial acceleration is nearly uniform over the hull, so the
+  // axial inertia is (rho V + a_x) du + rho V_mast du_mast (Froude-Krylov
+  // plus the surge added mass's share; the mast has none of its own).
+  const VehicleParams p = dolphin();
+  const auto wave = ocean::WaveField::regular(0.5, 0.5, M_PI / 4);
+  Hydrodynamics hydro(p, wave, 0.0);
+  SnamePose pose;
+  pose.depth = 3.5;
+  const double fins[2] = {0, 0};
+  double volume = 0;
+  for (std::size_t i = 0; i < p.strip_x.size(); ++i) {
+    volume += M_PI / 4 * p.strip_diameter[i] * p.strip_diameter[i] * p.strip_length[i];
+  }
+  const double mast_length = p.mast_base_z - p.mast_top_z;
+  double peak = 0, max_err = 0;
+  for (double t = 0; t < 12.6; t += 0.3) {
+    const HydroLoads L = hydro.loads(t, pose, fins);
+    const std::vector<ocean::PointKinematics> k = hydro.exact_kinematics(t, pose);
+    double du_cg, du_mast;
+    {
+      ocean::PointKinematics kin;
+      const double x = 0, d = pose.depth;
+      wave->kinematics(t, &x, nullptr, &d, 1, &kin);
+      du_cg = kin.du;
+    }
+    du_mast = k[hydro.num_points() - 1].du;
+    const double expected = (p.water_density * volume + p.added_mass_surge) * du_cg +
+                            p.water_density * p.mast_section_area * mast_length * du_mast;
+    max_err = std::max(max_err, std::abs(L.axial_wave.X - expected));
+    peak = std::max(peak, std::abs(expected));
+    EXPECT_NEAR(L.axial_wave.M,
+                p.axis_z * (L.axial_wave.X -
+                            p.water_density * p.mast_section_area * mast_length * du_mast) +
+                    0.5 * (p.mast_base_z + p.mast_top_z) * p.water_density * p.mast_section_area *
+                        mast_length * du_mast,
+                1e-3 * peak);
+  }
+  EXPECT_GT(peak, 100.0);  // not trivially: over 0.1 kN
+  EXPECT_LT(max_err, 0.01 * peak);
+  // The logged wave surge force is that inertia plus the (small) change of
+  // the axial drag the orbital velocity makes; in calm water it is zero.
+  Hydrodynamics calm(p, ocean::WaveField::calm(), 0.0);
+  EXPECT_EQ(calm.loads(1.0, pose, fins).wave_surge_force, 0.0);
+}
+
+}  // namespace
+}  // namespace auvdive::physics

@@ -1,6 +1,7 @@
 // The MuJoCo vehicle, identified about straight and level flight, is the
 // vehicle the paper's model describes: every continuous-time entry with
-// |paper| >= 0.05 within 25 %.
+// |paper| >= 0.05 within 3.5 %, the pitch damping Mq (calibrated with the
+// mast's own damping included) within 1 %.
 #include "src/physics/identify.h"
 
 #include <gtest/gtest.h>
@@ -13,7 +14,7 @@ namespace {
 
 const std::string kModel = std::string(AUVDIVE_SOURCE_DIR) + "/models/dolphin_mk2.xml";
 
-TEST(Identify, DolphinMatchesThePaperWithin25Percent) {
+TEST(Identify, DolphinMatchesThePaperWithin3Point5Percent) {
   IdentifyOptions opt;
   opt.model_path = kModel;
   const IdentifiedModel id = identify_dive_model(opt);
@@ -23,7 +24,7 @@ TEST(Identify, DolphinMatchesThePaperWithin25Percent) {
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 4; ++j) {
       if (std::abs(Ac(i, j)) >= 0.05) {
-        EXPECT_NEAR(id.Ac(i, j), Ac(i, j), 0.25 * std::abs(Ac(i, j)))
+        EXPECT_NEAR(id.Ac(i, j), Ac(i, j), 0.035 * std::abs(Ac(i, j)))
             << "Ac(" << i << "," << j << ")";
       } else {
         EXPECT_LT(std::abs(id.Ac(i, j)), 0.05) << "Ac(" << i << "," << j << ")";
@@ -31,13 +32,17 @@ TEST(Identify, DolphinMatchesThePaperWithin25Percent) {
     }
     for (int j = 0; j < 2; ++j) {
       if (std::abs(Bc(i, j)) >= 0.05) {
-        EXPECT_NEAR(id.Bc(i, j), Bc(i, j), 0.25 * std::abs(Bc(i, j)))
+        EXPECT_NEAR(id.Bc(i, j), Bc(i, j), 0.035 * std::abs(Bc(i, j)))
             << "Bc(" << i << "," << j << ")";
       } else {
         EXPECT_LT(std::abs(id.Bc(i, j)), 0.05) << "Bc(" << i << "," << j << ")";
       }
     }
   }
+  // Mq: the hull's M'q, the fins and the mast's axial drag on its lever
+  // (-rho Cd t l U zc^2, about -72 N m s) together give the paper's value.
+  EXPECT_NEAR(id.Ac(kPitchRate, kPitchRate), Ac(kPitchRate, kPitchRate),
+              0.01 * std::abs(Ac(kPitchRate, kPitchRate)));
   // The kinematic rows are exact physics: z' = w - U theta, theta' = q.
   EXPECT_NEAR(id.Ac(kDepth, kPitch), -opt.speed, 0.01 * opt.speed);
   EXPECT_NEAR(id.Ac(kDepth, kHeaveVel), 1.0, 0.01);
