@@ -23,7 +23,8 @@
     centre of gravity so that thrust balances the nose-up moment of the mast's
     drag (at the surface, with the mast dry, the same thrust pitches the nose
     down by about 40 N m).
-  - Mass = rho * (hull + mast volume) = 2903.68 kg (neutral when submerged),
+  - Mass = rho * (hull + mast volume) = 2903.67723 kg (neutral when submerged;
+    2903.68 left 0.027 N of excess weight, 9 mm of sinking in 60 s at rest),
     centre of gravity under the centre of buoyancy, BG = 0.0393558 m.
   - Added mass as joint armature: heave a_z = Ca rho V with Ca = 0.95
     (Morison Cm = 1 + Ca = 1.95, the paper's value), pitch
@@ -101,7 +102,7 @@
       <joint name="surge" type="slide" axis="1 0 0" armature="142.295"/>
       <joint name="heave" type="slide" axis="0 0 1" armature="2703.61"/>
       <joint name="pitch" type="hinge" axis="0 1 0" armature="4181.31"/>
-      <inertial pos="0.00010204 0 0" mass="2902.68" diaginertia="256.016 4645.88 4645.88"/>
+      <inertial pos="0.00010204 0 0" mass="2902.67723" diaginertia="256.016 4645.88 4645.88"/>
       <geom name="nose" type="ellipsoid" size="1.2 0.495 0.495" pos="1.10144 0 0.00458757" material="hull_paint"/>
       <geom name="midbody" type="cylinder" size="0.495" fromto="1.10144 0 0.00458757 -0.438562 0 0.00458757" material="hull_paint"/>
       <geom name="tail" type="mesh" mesh="tail" pos="-0.438562 0 0.00458757" material="hull_paint"/>

@@ -8,7 +8,8 @@
 //   MuJoCo main job dolphin_sea_state_3.yaml.
 // The main job's pin changed on purpose with issue 15 (vertical plane):
 // added mass scaled to the wetted hull, the wave surge force and its log
-// column wave_surge_force, M'q calibrated with the mast's damping.
+// column wave_surge_force, M'q calibrated with the mast's damping, the
+// hull's mass made exactly neutral (2902.67723 kg, was 2902.68).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -68,7 +69,7 @@ INSTANTIATE_TEST_SUITE_P(
         Pinned{"paper_observers", "scenarios/paper_observers.yaml",
                "1b50121ed38ed162318765ea663f9b0c651be3b20d73380404e460199e45641b"},
         Pinned{"mujoco_main_job", "scenarios/dolphin_sea_state_3.yaml",
-               "fe99477102787369e641f52e9b4c7cb3d592a5cf3fa0f8720cc37453822fc95b"}),
+               "3f019879448c23a27bea6eb17747e2067fdd82d24a07e4a263e4ee984bff801f"}),
     [](const ::testing::TestParamInfo<Pinned>& info) { return std::string(info.param.name); });
 
 }  // namespace

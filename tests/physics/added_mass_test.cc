@@ -1,5 +1,6 @@
 // The added mass follows the wetted hull (src/physics/added_mass.h): a dry
-// hull falls at g, and in calm water with the thruster off and no control the mechanical energy
+// hull falls at g, a submerged neutral vehicle at rest stays at rest, and
+// in calm water with the thruster off and no control the mechanical energy
 // (rigid body, wetted added mass, gravity, buoyancy and servo springs)
 // never rises by more than the integration error at half the time step.
 #include "src/physics/added_mass.h"
@@ -69,6 +70,22 @@ TEST(WettedAddedMass, ArmatureIsTheWettedShareOfTheSubmergedValue) {
               1e-9 * p.added_mass_heave);
   EXPECT_NEAR(plant.model()->dof_armature[q.dof_pitch], 0.5 * p.added_inertia_pitch,
               1e-9 * p.added_inertia_pitch);
+}
+
+TEST(WettedAddedMass, SubmergedNeutralVehicleAtRestStaysAtRest) {
+  // Deep enough that the mast is under water too: weight and buoyancy
+  // balance, the centre of gravity lies under the centre of buoyancy.
+  MujocoPlant plant(still_config());
+  plant.reset(Vector4(0, 0, 3.5, 0));
+  const SnamePose p0 = plant.pose();
+  double max_move = 0;
+  for (int k = 0; k < 600; ++k) {
+    ASSERT_TRUE(plant.advance(Vector2::Zero(), 0.1)) << plant.failure();
+    const SnamePose p = plant.pose();
+    max_move = std::max({max_move, std::abs(p.x - p0.x), std::abs(p.depth - p0.depth)});
+  }
+  EXPECT_NEAR(plant.time(), 60.0, 1e-9);
+  EXPECT_LT(max_move, 1e-3);
 }
 
 // The vehicle's mechanical energy in calm water: kinetic with the wetted
