@@ -155,6 +155,26 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
   m.solve_time_us_p99 = quantile(times, 0.99);
   m.wave_heave_force_std = stddev(Z);
   m.wave_pitch_moment_std = stddev(M);
+  {
+    std::vector<double> Zs, Ms, X, Xs;
+    const bool surge = !rows.empty() && rows.front().n_plant > 0;
+    for (const LogRow& r : rows) {
+      const bool settled = r.t >= s.metrics.steady_start - 1e-9;
+      if (settled) {
+        Zs.push_back(r.wave[0]);
+        Ms.push_back(r.wave[1]);
+      }
+      if (surge) {
+        X.push_back(r.plant[0]);
+        if (settled) Xs.push_back(r.plant[0]);
+      }
+    }
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    m.wave_heave_force_std_settled = Zs.empty() ? kNaN : stddev(Zs);
+    m.wave_pitch_moment_std_settled = Ms.empty() ? kNaN : stddev(Ms);
+    m.wave_surge_force_std = X.empty() ? kNaN : stddev(X);
+    m.wave_surge_force_std_settled = Xs.empty() ? kNaN : stddev(Xs);
+  }
   return m;
 }
 
@@ -227,6 +247,20 @@ const std::vector<MetricInfo>& metric_table() {
        &M::wave_heave_force_std},
       {"wave_pitch_moment_std", "N m", true, true, "",
        "standard deviation of the wave pitch moment", &M::wave_pitch_moment_std},
+      {"wave_heave_force_std_settled", "N", true, false, "",
+       "standard deviation of the wave heave force over t >= `metrics.steady_start`",
+       &M::wave_heave_force_std_settled},
+      {"wave_pitch_moment_std_settled", "N m", true, false, "",
+       "standard deviation of the wave pitch moment over t >= `metrics.steady_start`",
+       &M::wave_pitch_moment_std_settled},
+      {"wave_surge_force_std", "N", true, false, "",
+       "standard deviation of the wave surge force (log column `wave_surge_force`; MuJoCo "
+       "plant only, null otherwise)",
+       &M::wave_surge_force_std},
+      {"wave_surge_force_std_settled", "N", true, false, "",
+       "standard deviation of the wave surge force over t >= `metrics.steady_start` (MuJoCo "
+       "plant only, null otherwise)",
+       &M::wave_surge_force_std_settled},
       {"simulated_time", "s", true, true, "", "time of the last sample", &M::simulated_time},
       {"solve_time_us_median", "us", false, false, "",
        "median wall-clock time of the controller step", &M::solve_time_us_median},

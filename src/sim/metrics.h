@@ -44,6 +44,13 @@ struct Metrics {
   std::map<std::string, int> status_counts;
   double wave_heave_force_std = 0;
   double wave_pitch_moment_std = 0;
+  // The same over the settled window t >= metrics.steady_start, and the
+  // MuJoCo plant's wave surge force (its first plant log column; NaN for
+  // a plant without one).
+  double wave_heave_force_std_settled = 0;
+  double wave_pitch_moment_std_settled = 0;
+  double wave_surge_force_std = 0;
+  double wave_surge_force_std_settled = 0;
   double wall_time_s = 0;      // set by set_wall_time
   double realtime_factor = 0;  // simulated over wall time
 };

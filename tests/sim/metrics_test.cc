@@ -52,6 +52,34 @@ TEST(Metrics, ViolationsAndRates) {
   EXPECT_NEAR(m.depth_overshoot, 1.7, 1e-12);
 }
 
+TEST(Metrics, WaveLoadStatisticsOverTheWholeRunAndTheSettledWindow) {
+  // Loads of amplitude 2 before metrics.steady_start and 1 after (square
+  // waves of zero mean): the settled standard deviation is the second
+  // amplitude's, the whole run's mixes both. The plant's surge column is
+  // counted when the rows carry one, null (NaN) when they do not.
+  Scenario s;
+  s.metrics.steady_start = 40;
+  auto rows = step_rows(5.0, 100.0);
+  for (LogRow& r : rows) {
+    const int k = static_cast<int>(std::lround(r.t / 0.1));
+    const double a = r.t < 40 - 1e-9 ? 2.0 : 1.0, sign = k % 2 ? 1.0 : -1.0;
+    r.wave = Vector2(100 * a * sign, 10 * a * sign);
+    r.plant[0] = 30 * a * sign;
+    r.n_plant = 1;
+  }
+  const Metrics m = compute_metrics(s, rows);
+  const double n_settled = 601, n_all = rows.size();  // t = 40.0 ... 100.0
+  EXPECT_NEAR(m.wave_heave_force_std_settled, 100 * std::sqrt(n_settled / (n_settled - 1)), 0.01);
+  EXPECT_NEAR(m.wave_pitch_moment_std_settled, 10 * std::sqrt(n_settled / (n_settled - 1)), 0.01);
+  EXPECT_NEAR(m.wave_surge_force_std_settled, 30 * std::sqrt(n_settled / (n_settled - 1)), 0.01);
+  // Whole run: 400 samples of amplitude 2 and 601 of amplitude 1, mean ~0.
+  const double ms = (400 * 4.0 + 601 * 1.0) / n_all;
+  EXPECT_NEAR(m.wave_heave_force_std, 100 * std::sqrt(ms), 0.5);
+  EXPECT_NEAR(m.wave_surge_force_std, 30 * std::sqrt(ms), 0.2);
+  for (LogRow& r : rows) r.n_plant = 0;
+  EXPECT_TRUE(std::isnan(compute_metrics(s, rows).wave_surge_force_std));
+}
+
 TEST(Metrics, NeverSettledIsNaN) {
   Scenario s;
   const Metrics m = compute_metrics(s, step_rows(100.0, 20.0));
