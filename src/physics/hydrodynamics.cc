@@ -77,6 +77,7 @@ Hydrodynamics::Hydrodynamics(VehicleParams params, std::shared_ptr<const ocean::
 void Hydrodynamics::reset() {
   window_valid_ = false;
   exact_valid_ = false;
+  interpolated_ = false;
 }
 
 Hydrodynamics::WettedFractions Hydrodynamics::wetted_fractions(double t, const SnamePose& pose) {
@@ -164,6 +165,7 @@ const std::vector<ocean::PointKinematics>& Hydrodynamics::kinematics(double t,
   // the new end from the current velocities.
   constexpr double kEps = 1e-9;
   if (!window_valid_ || t < a_.t - kEps || t > b_.t + period_) {
+    interpolated_ = false;
     a_.t = t;
     sample(t, pose, &a_.k);
     b_.t = t + period_;
@@ -171,10 +173,16 @@ const std::vector<ocean::PointKinematics>& Hydrodynamics::kinematics(double t,
     window_valid_ = true;
   }
   while (t > b_.t + kEps) {
+    interpolated_ = false;
     std::swap(a_, b_);
     b_.t = a_.t + period_;
     sample(b_.t, predict(pose, b_.t - t), &b_.k);
   }
+  // Interpolated at this instant already (the plant's added-mass update,
+  // then the step's first evaluation): the window has not moved since.
+  if (interpolated_ && t == interpolated_t_) return now_;
+  interpolated_ = true;
+  interpolated_t_ = t;
   const double s = std::clamp((t - a_.t) / (b_.t - a_.t), 0.0, 1.0);
   const int n = num_points();
   for (int p = 0; p < n; ++p) {

@@ -153,6 +153,9 @@ class Hydrodynamics {
   bool exact_valid_ = false;
   double exact_t_ = 0;
   SnamePose exact_pose_;
+  // With a window: the instant now_ was interpolated at.
+  bool interpolated_ = false;
+  double interpolated_t_ = 0;
   std::vector<ocean::PointKinematics> now_;
   HydroLoads last_;
 };
