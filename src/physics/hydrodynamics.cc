@@ -27,12 +27,13 @@ SnamePose predict(const SnamePose& p, double dt) {
 }  // namespace
 
 Hydrodynamics::Hydrodynamics(VehicleParams params, std::shared_ptr<const ocean::WaveField> waves,
-                             double wave_update_period, double wave_scale)
+                             double wave_update_period, double wave_scale, bool apply_axial_wave)
     : params_(std::move(params)),
       waves_(std::move(waves)),
       calm_(!waves_ || waves_->is_calm() || wave_scale == 0.0),
       period_(std::max(0.0, wave_update_period)),
-      wave_scale_(wave_scale) {
+      wave_scale_(wave_scale),
+      apply_axial_wave_(apply_axial_wave) {
   n_strips_ = static_cast<int>(params_.strip_x.size());
   point_x_ = params_.strip_x;
   point_z_.assign(n_strips_, params_.axis_z);
@@ -346,7 +347,7 @@ HydroLoads Hydrodynamics::compute(const SnamePose& pose, const double fins[2],
   L.total += L.hull_lift;
   L.total += L.added_mass;
   L.total += L.axial;
-  L.total += L.axial_wave;
+  if (apply_axial_wave_) L.total += L.axial_wave;
   L.total += L.fins[0];
   L.total += L.fins[1];
   L.wave_surge_force += L.axial_wave.X;

@@ -55,14 +55,17 @@ struct HydroLoads {
   BodyWrench hull_lift;   // linear Z'w, Z'q, M'w, M'q terms
   BodyWrench added_mass;  // Coriolis and Munk terms of the added mass
   BodyWrench axial;       // hull and mast axial drag
-  BodyWrench axial_wave;  // axial wave inertia on the strips and the mast (calm: zero)
-  BodyWrench fins[2];     // [bow, stern]
+  // Axial wave inertia on the strips and the mast (calm: zero); in total
+  // only if the Hydrodynamics applies it (apply_axial_wave).
+  BodyWrench axial_wave;
+  BodyWrench fins[2];  // [bow, stern]
   // The part of the hull's load that the waves add (calm water: zero):
   // Morison inertia, the change of cross-flow drag and of buoyancy.
   double wave_heave_force = 0;   // Z, down + [N]
   double wave_pitch_moment = 0;  // M, nose-up + [N m]
-  // Along the hull axis (X, forward +): the axial wave inertia and the
-  // change of the axial drag and of the buoyancy's axial component [N].
+  // Along the hull axis (X, forward +): the axial wave inertia (applied or
+  // not) and the change of the axial drag and of the buoyancy's axial
+  // component [N].
   double wave_surge_force = 0;
   double hull_submerged_fraction = 0;  // by volume
   double mast_submerged_length = 0;    // [m]
@@ -74,8 +77,10 @@ class Hydrodynamics {
   // waves may be null (calm water).
   // wave_scale multiplies the sampled kinematics (elevation, orbital
   // velocity and acceleration): a smaller or larger copy of the same sea.
+  // apply_axial_wave false leaves the axial wave inertia (axial_wave) out of
+  // total; it is still computed and counted in wave_surge_force.
   Hydrodynamics(VehicleParams params, std::shared_ptr<const ocean::WaveField> waves,
-                double wave_update_period, double wave_scale = 1.0);
+                double wave_update_period, double wave_scale = 1.0, bool apply_axial_wave = true);
 
   const VehicleParams& params() const { return params_; }
   const ocean::WaveField* waves() const { return waves_.get(); }
@@ -129,6 +134,7 @@ class Hydrodynamics {
   bool calm_;
   double period_;
   double wave_scale_;
+  bool apply_axial_wave_;
   // Sample points, SNAME body frame.
   std::vector<double> point_x_, point_z_;
   int n_strips_;

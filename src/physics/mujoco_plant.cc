@@ -80,7 +80,8 @@ MujocoPlant::MujocoPlant(const MujocoPlantConfig& config)
   if (!data_) throw std::invalid_argument(config.model_path + ": MuJoCo could not allocate data");
   mj_setConst(m, data_.get());
   hydro_ = std::make_unique<Hydrodynamics>(std::move(params), config.waves,
-                                           config.step.wave_update_period, config.wave_scale);
+                                           config.step.wave_update_period, config.wave_scale,
+                                           config.step.wave_surge_force);
   if (config.hydrodynamics) {
     registration_ = std::make_unique<PassiveRegistration>(data_.get(), hydro_.get());
   }

@@ -51,6 +51,11 @@ struct MujocoStepSettings {
   double timestep = 0.001;  // MuJoCo step [s]; <= 0 keeps the MJCF's
   MujocoIntegrator integrator = MujocoIntegrator::kEuler;
   double wave_update_period = 0.02;  // [s]; 0 = exact kinematics every evaluation
+  // Whether the axial wave inertia (HydroLoads::axial_wave) is applied.
+  // Off by default: with it the main job's depth control degrades from
+  // 0.25 m to 0.88 m RMSE for a reason not yet understood (issue 15). The
+  // wave_surge_force log column reports it either way.
+  bool wave_surge_force = false;
 };
 
 struct MujocoPlantConfig {

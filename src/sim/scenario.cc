@@ -97,6 +97,7 @@ const std::vector<Field>& schema() {
       choice<physics::MujocoIntegrator>("plant.integrator", AUVDIVE_REF(plant.mujoco.integrator),
                                         {"euler", "rk4", "implicit"}),
       real("plant.wave_update_period", AUVDIVE_REF(plant.mujoco.wave_update_period), 0.0, 0.5, "s"),
+      flag("plant.wave_surge_force", AUVDIVE_REF(plant.mujoco.wave_surge_force)),
       Field{"plant.max_steps",
             Kind::kInt64,
             AUVDIVE_REF(plant.max_steps),

@@ -9,7 +9,9 @@
 // The main job's pin changed on purpose with issue 15 (vertical plane):
 // added mass scaled to the wetted hull, the wave surge force and its log
 // column wave_surge_force, M'q calibrated with the mast's damping, the
-// hull's mass made exactly neutral (2902.67723 kg, was 2902.68).
+// hull's mass made exactly neutral (2902.67723 kg, was 2902.68). The wave
+// surge force is then made a key, plant.wave_surge_force, off by default
+// (it tripled the depth RMSE): the pin is the default run's, without it.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -69,7 +71,7 @@ INSTANTIATE_TEST_SUITE_P(
         Pinned{"paper_observers", "scenarios/paper_observers.yaml",
                "1b50121ed38ed162318765ea663f9b0c651be3b20d73380404e460199e45641b"},
         Pinned{"mujoco_main_job", "scenarios/dolphin_sea_state_3.yaml",
-               "3f019879448c23a27bea6eb17747e2067fdd82d24a07e4a263e4ee984bff801f"}),
+               "57c8a9f3afb2884d708a6f1c8e392de83eb69636fa768c1b839b1d3246493274"}),
     [](const ::testing::TestParamInfo<Pinned>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -252,6 +252,53 @@ TEST(PassiveDispatch, APlantStopsWhenTheDispatcherWasReplaced) {
 // damping implicitly, and the hydrodynamic forces come through the passive
 // callback, which the implicit integrator does not differentiate, so both
 // solve the same linear system each step (Euler at half the cost).
+// MujocoStepSettings::wave_surge_force (scenario key plant.wave_surge_force)
+// switches the axial wave inertia on: off, the load is computed (and
+// logged in wave_surge_force) but not applied; on, it is the only change
+// in the surge load, and the first step's surge acceleration changes by
+// it over the surge mass (body masses plus the surge armature; level, so
+// body x is world x).
+TEST(MujocoPlant, WaveSurgeForceSettingAppliesTheAxialWaveInertia) {
+  ocean::SeaSpec sea;
+  auto waves = std::make_shared<const ocean::WaveField>(sea);
+  auto make = [&](bool on) {
+    MujocoPlantConfig c = config();
+    c.waves = waves;
+    c.step.wave_surge_force = on;
+    return c;
+  };
+  EXPECT_FALSE(MujocoStepSettings{}.wave_surge_force);  // off by default
+  MujocoPlant off(make(false)), on(make(true));
+  // Find an instant with a sizeable axial wave load: step both in lock step.
+  off.reset(Vector4(0, 0, 3.5, 0));
+  on.reset(Vector4(0, 0, 3.5, 0));
+  double u_off = 0, u_on = 0;
+  for (int k = 0; k < 5000; ++k) {
+    // The same state (and thruster trim) in both before each step.
+    const SnamePose p = off.pose();
+    const Vector2 f = off.fins();
+    off.set_pose(p, f);
+    on.set_pose(p, f);
+    u_off = off.pose().u;
+    u_on = on.pose().u;
+    ASSERT_TRUE(off.step(Vector2::Zero()));
+    ASSERT_TRUE(on.step(Vector2::Zero()));
+    if (std::abs(on.hydrodynamics().last().axial_wave.X) > 50.0) break;
+  }
+  const HydroLoads& a = off.hydrodynamics().last();
+  const HydroLoads& b = on.hydrodynamics().last();
+  ASSERT_GT(std::abs(b.axial_wave.X), 50.0);
+  EXPECT_DOUBLE_EQ(a.axial_wave.X, b.axial_wave.X);  // computed either way
+  EXPECT_DOUBLE_EQ(a.wave_surge_force, b.wave_surge_force);
+  EXPECT_NEAR(b.total.X - a.total.X, b.axial_wave.X, 1e-9 * std::abs(b.axial_wave.X));
+  EXPECT_NEAR(b.total.M - a.total.M, b.axial_wave.M, 1e-9 + 1e-9 * std::abs(b.axial_wave.M));
+  double mass = on.model()->dof_armature[on.params().dof_surge];
+  for (int i = 1; i < on.model()->nbody; ++i) mass += on.model()->body_mass[i];
+  const double dt = on.model()->opt.timestep;
+  const double du = (on.pose().u - u_on) - (off.pose().u - u_off);
+  EXPECT_NEAR(du, dt * b.axial_wave.X / mass, 0.05 * std::abs(dt * b.axial_wave.X / mass));
+}
+
 TEST(MujocoPlant, EulerAndImplicitIntegratorsAgree) {
   ocean::SeaSpec sea;
   sea.seed = 5;

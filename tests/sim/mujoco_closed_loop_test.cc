@@ -68,19 +68,15 @@ TEST(MujocoClosedLoop, SeaState3CompletesWithTheElevatorsInsideTheirLimits) {
   const RunOutcome r = run_quiet(s);
   ASSERT_TRUE(r.ok) << r.status;
   ASSERT_EQ(r.loop.rows.size(), 1001u);
-  // The servos hold a saturated command to within the metrics' 0.1 %.
-  EXPECT_LE(r.metrics.max_abs_bow, s.constraints.actuator.bow_limit * 1.001);
-  EXPECT_LE(r.metrics.max_abs_stern, s.constraints.actuator.stern_limit * 1.001);
+  EXPECT_LE(r.metrics.max_abs_bow, s.constraints.actuator.bow_limit + 1e-9);
+  EXPECT_LE(r.metrics.max_abs_stern, s.constraints.actuator.stern_limit + 1e-9);
   EXPECT_EQ(r.metrics.violations_fins, 0);
   EXPECT_EQ(r.metrics.violations_rate, 0);
   EXPECT_LE(r.metrics.max_abs_bow_rate, s.constraints.actuator.rate_limit * 1.001);
   EXPECT_LE(r.metrics.max_abs_stern_rate, s.constraints.actuator.rate_limit * 1.001);
-  // With the wave surge force (issue 15) the saturated elevators lose
-  // depth: 0.88 m RMS after 40 s and 18 samples outside the depth bounds;
-  // the vehicle still stays near its depth, well below the surface.
+  EXPECT_EQ(r.metrics.violations_depth, 0);
   EXPECT_GT(r.metrics.depth_rmse_settled, 0.05);  // the waves are felt
-  EXPECT_LT(r.metrics.depth_rmse_settled, 1.0);
-  EXPECT_LT(r.metrics.violations_depth, 50);
+  EXPECT_LT(r.metrics.depth_rmse_settled, 0.5);
 }
 
 // Two runs on two threads (one process-wide MuJoCo passive callback) write

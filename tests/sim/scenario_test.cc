@@ -151,6 +151,18 @@ TEST(ScenarioTest, ChoicesBecomeEnumsAndBackToTheirNames) {
   }
 }
 
+// plant.wave_surge_force: off by default, read as a flag, written to the
+// resolved scenario, and a bad value names the key.
+TEST(ScenarioTest, WaveSurgeForceIsAFlagOffByDefault) {
+  EXPECT_FALSE(parse_scenario("name: a\n", "a.yaml").plant.mujoco.wave_surge_force);
+  const Scenario s = parse_scenario("plant: {type: mujoco, wave_surge_force: true}\n", "b.yaml");
+  EXPECT_TRUE(s.plant.mujoco.wave_surge_force);
+  EXPECT_NE(scenario_to_yaml(s).find("wave_surge_force: true"), std::string::npos);
+  EXPECT_TRUE(parse_scenario(scenario_to_yaml(s), "c.yaml").plant.mujoco.wave_surge_force);
+  const std::string e = error_of("plant: {type: mujoco, wave_surge_force: 2}\n");
+  EXPECT_NE(e.find("plant.wave_surge_force"), std::string::npos) << e;
+}
+
 // A component's default is written once, in its configuration struct; the
 // scenario holds those structs, so its defaults are theirs.
 TEST(ScenarioTest, DefaultsAreTheComponentsOwn) {
