@@ -23,7 +23,8 @@
     centre of gravity so that thrust balances the nose-up moment of the mast's
     drag (at the surface, with the mast dry, the same thrust pitches the nose
     down by about 40 N m).
-  - Mass = rho * (hull + mast volume) = 2903.68 kg (neutral when submerged),
+  - Mass = rho * (hull + mast volume) = 2903.67723 kg (neutral when submerged;
+    2903.68 left 0.027 N of excess weight, 9 mm of sinking in 60 s at rest),
     centre of gravity under the centre of buoyancy, BG = 0.0393558 m.
   - Added mass as joint armature: heave a_z = Ca rho V with Ca = 0.95
     (Morison Cm = 1 + Ca = 1.95, the paper's value), pitch
@@ -36,7 +37,14 @@
   - Hull linear terms (nondimensional Z'w, Z'q, M'w, M'q on 1/2 rho L^n u)
     so that the totals (hull + fins + added-mass Coriolis and Munk terms)
     give the paper's continuous Ac: Zw = -0.400 m', (m + a_x) U + Zq = 0.526 m',
-    Mw = 0.016 I', Mq = -0.403 I', M_theta = -W BG = -0.127 I'.
+    Mw = 0.016 I', Mq = -0.403 I', M_theta = -W BG = -0.127 I'. Mq counts
+    the mast's own pitch damping, its axial drag on its lever,
+    -rho Cd_mast t l U zc^2 = -72 N m s at 3.5 m (l = 2.505 m, zc = -1.75 m),
+    and M'q is set so that `auvdive identify` finds the paper's Mq: the
+    earlier -0.00227249 left the mast out and gave 3.3 % too much damping
+    (119 N m s, of which the mast's 72; the other 47 N m s were not traced).
+  - Added mass is scaled to the wetted hull before every step (the armature
+    here is the submerged value; src/physics/added_mass.h).
   - Cross-flow drag Cd = 0.65 (the paper's Morison value).
 -->
 <mujoco model="dolphin_mk2">
@@ -59,7 +67,7 @@
     <numeric name="hull_frontal_area" data="0.769769"/>
     <numeric name="hull_reference_length" data="5.94"/>
     <!-- Z'w Z'q M'w M'q -->
-    <numeric name="hull_linear_coefficients" data="-0.0403446 -0.0132464 -0.023005 -0.00227249"/>
+    <numeric name="hull_linear_coefficients" data="-0.0403446 -0.0132464 -0.023005 -0.0021707"/>
     <!-- mast: x, base z, top z (z up, body frame) -->
     <numeric name="mast_geometry" data="0 0.499588 3.00459"/>
     <numeric name="mast_section_area" data="0.0225"/>
@@ -94,7 +102,7 @@
       <joint name="surge" type="slide" axis="1 0 0" armature="142.295"/>
       <joint name="heave" type="slide" axis="0 0 1" armature="2703.61"/>
       <joint name="pitch" type="hinge" axis="0 1 0" armature="4181.31"/>
-      <inertial pos="0.00010204 0 0" mass="2902.68" diaginertia="256.016 4645.88 4645.88"/>
+      <inertial pos="0.00010204 0 0" mass="2902.67723" diaginertia="256.016 4645.88 4645.88"/>
       <geom name="nose" type="ellipsoid" size="1.2 0.495 0.495" pos="1.10144 0 0.00458757" material="hull_paint"/>
       <geom name="midbody" type="cylinder" size="0.495" fromto="1.10144 0 0.00458757 -0.438562 0 0.00458757" material="hull_paint"/>
       <geom name="tail" type="mesh" mesh="tail" pos="-0.438562 0 0.00458757" material="hull_paint"/>
