@@ -217,6 +217,8 @@ std::string draw_png(const Figure& fig) {
                                      [](const Series& s) { return s.points; });
     xr.finish(scatter);
     yr.finish(true);
+    // a log panel (the benchmark's) keeps its top third for the legend
+    if (panel.log_y) yr.hi += 0.5 * (yr.hi - yr.lo);
     plwind(xr.lo, xr.hi, yr.lo, yr.hi);
     // a light grid under a dark frame
     plcol0(kGridColour);
