@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "controllers/dive_model/lqg_bound.h"
+
 namespace auvdive {
 namespace {
 
@@ -122,29 +124,16 @@ DisturbanceObserverDesign design_disturbance_observer(const DisturbanceObserverC
   d.Q = q.asDiagonal();
   d.R = Eigen::Vector2d(c.depth_noise * c.depth_noise, c.pitch_noise * c.pitch_noise).asDiagonal();
 
-  // Structured doubling on the dual (control-form) Riccati equation:
-  // F = Aa', G = Ca' R^-1 Ca, H = Q; H_k converges to P quadratically.
-  Eigen::MatrixXd F = d.Aa.transpose();
-  Eigen::MatrixXd G = d.Ca.transpose() * d.R.inverse() * d.Ca;
-  Eigen::MatrixXd Hk = d.Q;
+  // The filter's Riccati equation is the control one of the dual pair (Aa', Ca').
+  RiccatiSolution riccati;
+  try {
+    riccati = solve_dare(d.Aa.transpose(), d.Ca.transpose(), d.Q, d.R, 1e-13, 100);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("disturbance observer: ") + e.what());
+  }
+  d.doubling_iterations = riccati.iterations;
+  d.P = 0.5 * (riccati.X + riccati.X.transpose());
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
-  bool converged = false;
-  for (int it = 1; it <= 100 && !converged; ++it) {
-    const Eigen::PartialPivLU<Eigen::MatrixXd> W(I + G * Hk);
-    const Eigen::MatrixXd WF = W.solve(F), WG = W.solve(G);
-    const Eigen::MatrixXd H_next = Hk + F.transpose() * Hk * WF;
-    G = G + F * WG * F.transpose();
-    F = F * WF;
-    const double change = (H_next - Hk).cwiseAbs().maxCoeff();
-    Hk = H_next;
-    d.doubling_iterations = it;
-    if (!Hk.allFinite()) break;
-    converged = change <= 1e-13 * (1.0 + Hk.cwiseAbs().maxCoeff());
-  }
-  d.P = 0.5 * (Hk + Hk.transpose());
-  if (!converged || !d.P.allFinite()) {
-    throw std::runtime_error("disturbance observer: the Riccati iteration did not converge");
-  }
   d.riccati_residual = (d.P - riccati_step(d.Aa, d.Ca, d.Q, d.R, d.P)).cwiseAbs().maxCoeff() /
                        (1.0 + d.P.cwiseAbs().maxCoeff());
   if (!(d.riccati_residual < 1e-8)) {
