@@ -148,10 +148,15 @@ bool ClosedLoop::step() {
     return false;
   }
   const ControlInput in{current_.t, current_.x_hat, current_.u_applied, &model_.reference};
+  return timed_decide([&] { return controller_->step(in); });
+}
+
+template <typename Produce>
+bool ClosedLoop::timed_decide(Produce produce) {
   ControlOutput out;
   const auto t0 = Clock::now();
   try {
-    out = controller_->step(in);
+    out = produce();
   } catch (const std::exception& e) {
     rows_.push_back(current_);
     stop(at_time(std::string("controller failed: ") + e.what(), current_.t));
@@ -171,17 +176,12 @@ bool ClosedLoop::step(const Vector2& u_cmd) {
 
 bool ClosedLoop::step_from(const CommandFn& command) {
   if (!running_) return false;
-  Vector2 u;
-  const auto t0 = Clock::now();
-  try {
-    u = command(*this);
-  } catch (const std::exception& e) {
-    rows_.push_back(current_);
-    stop(at_time(std::string("controller failed: ") + e.what(), current_.t));
-    return false;
-  }
-  current_.solve_time_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-  return step(u);
+  return timed_decide([&] {
+    ControlOutput out;
+    out.u = command(*this);
+    out.status = SolveStatus::kExternal;
+    return out;
+  });
 }
 
 bool ClosedLoop::decide_and_apply(const ControlOutput& out) {

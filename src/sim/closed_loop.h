@@ -92,6 +92,10 @@ class ClosedLoop {
 
  private:
   bool decide_and_apply(const ControlOutput& out);
+  // Times produce() (a ControlOutput) into solve_time_us and applies it; a
+  // throw stops the loop with status "controller failed: ...".
+  template <typename Produce>
+  bool timed_decide(Produce produce);
   void measure_and_estimate();
   void stop(const std::string& why);
 
