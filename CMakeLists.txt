@@ -98,9 +98,10 @@ set_source_files_properties(controllers/observer/sdp.cc tests/observer/sdp_test.
   COMPILE_DEFINITIONS "${CSDP_DEFINITIONS}")
 auvdive_area(mpc controllers/mpc auvdive_dive_model PRIVATE NLopt::nlopt)  # npc.cc only
 auvdive_area(baseline controllers/baseline auvdive_dive_model)
+auvdive_area(heading controllers/heading)
 add_library(auvdive_controllers INTERFACE)
 target_link_libraries(auvdive_controllers INTERFACE
-  auvdive_dive_model auvdive_observer auvdive_mpc auvdive_baseline)
+  auvdive_dive_model auvdive_observer auvdive_mpc auvdive_baseline auvdive_heading)
 add_library(auvdive::controllers ALIAS auvdive_controllers)
 
 # src/: the testbed. src/plant (the Plant interface and the paper plant) is
@@ -110,7 +111,7 @@ auvdive_area(plant src/plant auvdive_dive_model)
 if(AUVDIVE_BUILD_TESTBED)
   auvdive_area(ocean src/ocean Eigen3::Eigen)
   auvdive_area(report src/report PRIVATE PkgConfig::PLPLOT)  # plot.cc only
-  auvdive_area(physics src/physics auvdive_plant auvdive_ocean auvdive_dive_model mujoco::mujoco
+  auvdive_area(physics src/physics auvdive_plant auvdive_ocean auvdive_dive_model auvdive_heading mujoco::mujoco
     PRIVATE Threads::Threads)
   auvdive_area(sim src/sim auvdive_plant auvdive_ocean auvdive_physics auvdive_controllers
     auvdive_report yaml-cpp nlohmann_json::nlohmann_json PRIVATE Threads::Threads

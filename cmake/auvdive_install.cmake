@@ -68,7 +68,8 @@ install(FILES ${CMAKE_SOURCE_DIR}/controllers/interfaces.h
 install(FILES ${CMAKE_SOURCE_DIR}/controllers/controller_plugin.h
   DESTINATION ${AUVDIVE_INSTALL_INCLUDEDIR} COMPONENT controllers)
 auvdive_install_component(controllers
-  auvdive_controllers auvdive_dive_model auvdive_observer auvdive_mpc auvdive_baseline)
+  auvdive_controllers auvdive_dive_model auvdive_observer auvdive_mpc auvdive_baseline
+  auvdive_heading)
 if(AUVDIVE_BUILD_TESTBED)
   set_property(TARGET auvdive_core PROPERTY EXPORT_NAME testbed)
   auvdive_install_component(testbed

@@ -142,13 +142,16 @@ struct Sums {
     dw += om * c;
     du += om * s;
   }
-  AUVDIVE_KERNEL_INLINE PointKinematics result(double cos_heading) const {
+  AUVDIVE_KERNEL_INLINE PointKinematics result(double cos_heading, double sin_heading) const {
     PointKinematics k;
     k.eta = hsum(eta);
-    k.u = cos_heading * hsum(u);
+    const double uh = hsum(u), duh = -hsum(du);
+    k.u = cos_heading * uh;
     k.w = hsum(w);
-    k.du = -cos_heading * hsum(du);
+    k.du = cos_heading * duh;
     k.dw = hsum(dw);
+    k.v = sin_heading * uh;
+    k.dv = sin_heading * duh;
     return k;
   }
 };

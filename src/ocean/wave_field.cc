@@ -63,7 +63,8 @@ double* scratch(std::size_t n) {
 // Arbitrary points: one complex exponential per component and point.
 AUVDIVE_OCEAN_CLONES
 void kinematics_at_points(const Components& c, double t, const double* x, const double* y,
-                          const double* depth, int n, double cos_heading, PointKinematics* out) {
+                          const double* depth, int n, double cos_heading, double sin_heading,
+                          PointKinematics* out) {
   for (int p = 0; p < n; ++p) {
     const double xp = x ? x[p] : 0.0, yp = y ? y[p] : 0.0;
     const double dp = depth ? std::max(depth[p], 0.0) : 0.0;
@@ -77,7 +78,7 @@ void kinematics_at_points(const Components& c, double t, const double* x, const 
       const Vd d = om * kernels::exp4(load(c.k + i) * -dp);
       sum.add(a * cs, a * sn, d, om);
     }
-    out[p] = sum.result(cos_heading);
+    out[p] = sum.result(cos_heading, sin_heading);
   }
 }
 
@@ -85,7 +86,7 @@ void kinematics_at_points(const Components& c, double t, const double* x, const 
 AUVDIVE_OCEAN_CLONES
 void kinematics_along_line(const Components& c, double t, double x0, double y0, double d0,
                            double sx, double sy, double sd, int n, double cos_heading,
-                           PointKinematics* out) {
+                           double sin_heading, PointKinematics* out) {
   double* qr = scratch(6 * static_cast<std::size_t>(c.n));
   double* qi = qr + c.n;
   double* dec = qi + c.n;
@@ -125,15 +126,15 @@ void kinematics_along_line(const Components& c, double t, double x0, double y0, 
         store(dec + i, d1 * e);
       }
     }
-    out[p] = sum0.result(cos_heading);
-    out[p + 1] = sum1.result(cos_heading);
+    out[p] = sum0.result(cos_heading, sin_heading);
+    out[p + 1] = sum1.result(cos_heading, sin_heading);
   }
   if (p < n) {
     Sums sum;
     for (int i = 0; i < c.n; i += kLanes) {
       sum.add(load(qr + i), load(qi + i), load(dec + i), load(c.omega + i));
     }
-    out[p] = sum.result(cos_heading);
+    out[p] = sum.result(cos_heading, sin_heading);
   }
 }
 
@@ -319,7 +320,7 @@ void WaveField::kinematics(double t, const double* x, const double* y, const dou
                      kx_.data(),
                      ky_.data(),
                      static_cast<int>(omega_.size())};
-  kinematics_at_points(c, t, x, y, depth, n, cos_heading_, out);
+  kinematics_at_points(c, t, x, y, depth, n, cos_heading_, sin_heading_, out);
 }
 
 void WaveField::kinematics_on_line(double t, double x0, double y0, double depth0, double sx,
@@ -345,10 +346,10 @@ void WaveField::kinematics_on_line(double t, double x0, double y0, double depth0
       y[p] = y0 + p * sy;
       d[p] = depth0 + p * sdepth;
     }
-    kinematics_at_points(c, t, x.data(), y.data(), d.data(), n, cos_heading_, out);
+    kinematics_at_points(c, t, x.data(), y.data(), d.data(), n, cos_heading_, sin_heading_, out);
     return;
   }
-  kinematics_along_line(c, t, x0, y0, depth0, sx, sy, sdepth, n, cos_heading_, out);
+  kinematics_along_line(c, t, x0, y0, depth0, sx, sy, sdepth, n, cos_heading_, sin_heading_, out);
 }
 
 void WaveField::elevation_grid(double t, double x0, double y0, double dx, double dy, int nx, int ny,

@@ -97,6 +97,10 @@ struct PointKinematics {
   double w = 0;    // vertical orbital velocity, DOWN + [m/s]
   double du = 0;   // horizontal orbital acceleration along +x [m/s^2]
   double dw = 0;   // vertical orbital acceleration, DOWN + [m/s^2]
+  // Across the course (y, starboard +): sin(heading) times the velocity and
+  // acceleration along the travel direction (the 6-DOF loads use them).
+  double v = 0;   // [m/s]
+  double dv = 0;  // [m/s^2]
 };
 
 // The discretization of a WaveField from spec.seed: N equal bins over
@@ -145,6 +149,8 @@ class WaveField {
   // The direction cosine of the waves' travel on the course, cos(heading):
   // u = cos(heading) * (orbital velocity along the travel direction).
   double course_cosine() const { return cos_heading_; }
+  // sin(heading): v = sin(heading) * (that velocity), across the course.
+  double course_sine() const { return sin_heading_; }
   // Elevation on a grid: out[j * nx + i] at (x0 + i dx, y0 + j dy), for the
   // renderer's sea surface.
   void elevation_grid(double t, double x0, double y0, double dx, double dy, int nx, int ny,

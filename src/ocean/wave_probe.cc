@@ -27,7 +27,7 @@ using kernels::Vd;
 AUVDIVE_OCEAN_CLONES
 void sum_and_rotate(int points, int n, const double* omega, const double* rot_re,
                     const double* rot_im, double* q_re, double* q_im, const double* decay,
-                    double cos_heading, PointKinematics* out) {
+                    double cos_heading, double sin_heading, PointKinematics* out) {
   for (int p = 0; p < points; ++p) {
     double* qr = q_re + static_cast<std::size_t>(p) * n;
     double* qi = q_im + static_cast<std::size_t>(p) * n;
@@ -40,7 +40,7 @@ void sum_and_rotate(int points, int n, const double* omega, const double* rot_re
       store(qr + i, a * r - b * s);
       store(qi + i, a * s + b * r);
     }
-    out[p] = sum.result(cos_heading);
+    out[p] = sum.result(cos_heading, sin_heading);
   }
 }
 
@@ -112,7 +112,8 @@ void WaveProbe::anchor() {
 void WaveProbe::evaluate() {
   // Sums at time() and leaves the phasors at time() + dt.
   sum_and_rotate(size(), n_, omega_.data(), rot_re_.data(), rot_im_.data(), q_re_.data(),
-                 q_im_.data(), decay_.data(), waves_->course_cosine(), out_.data());
+                 q_im_.data(), decay_.data(), waves_->course_cosine(), waves_->course_sine(),
+                 out_.data());
 }
 
 void WaveProbe::step() {

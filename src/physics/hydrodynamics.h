@@ -44,6 +44,7 @@
 
 #include "src/ocean/wave_field.h"
 #include "src/physics/frames.h"
+#include "src/physics/passive_dispatch.h"
 #include "src/physics/vehicle_params.h"
 
 namespace auvdive::physics {
@@ -72,7 +73,7 @@ struct HydroLoads {
   double fin_alpha[2] = {0, 0};        // effective angles of attack [rad]
 };
 
-class Hydrodynamics {
+class Hydrodynamics final : public PassiveForces {
  public:
   // waves may be null (calm water).
   // wave_scale multiplies the sampled kinematics (elevation, orbital
@@ -97,7 +98,7 @@ class Hydrodynamics {
 
   // Reads the pose from d, computes the loads at d->time and adds the
   // generalized forces to d->qfrc_passive (the mjcb_passive body).
-  void apply(const mjModel* m, mjData* d);
+  void apply(const mjModel* m, mjData* d) override;
   // The loads of the last apply() call.
   const HydroLoads& last() const { return last_; }
 

@@ -8,21 +8,17 @@
 #include <vector>
 
 #include "src/physics/mujoco_plant.h"
+#include "src/physics/mujoco_plant_6dof.h"
 
 namespace auvdive::physics {
 
-IdentifiedModel identify_dive_model(const IdentifyOptions& opt) {
-  MujocoPlantConfig cfg;
-  cfg.model_path = opt.model_path;
-  cfg.speed = opt.speed;
-  cfg.step.timestep = opt.timestep;
-  cfg.step.integrator = opt.integrator;
-  cfg.step.wave_update_period = 0.0;
-  cfg.perturb = opt.perturb;
-  // The fins are placed at their perturbed angle, not slewed there.
-  cfg.limits.rate_limit = 1e6;
-  MujocoPlant plant(cfg);
+namespace {
 
+// The fit on either plant (the vertical-plane one or the 6-DOF one, whose
+// lateral motion stays zero: the hull is symmetric and the rudder held at
+// zero).
+template <typename PlantT>
+IdentifiedModel identify_on(PlantT& plant, const IdentifyOptions& opt) {
   // Operating point: level at the depth, elevators at zero.
   const Vector4 x0(0.0, 0.0, opt.depth, 0.0);
   auto run = [&](const Vector4& dx, const Vector2& du) -> Vector4 {
@@ -82,6 +78,28 @@ IdentifiedModel identify_dive_model(const IdentifyOptions& opt) {
   out.A_euler = Matrix4::Identity() + opt.Ts * out.Ac;
   out.B_euler = opt.Ts * out.Bc;
   return out;
+}
+
+}  // namespace
+
+IdentifiedModel identify_dive_model(const IdentifyOptions& opt) {
+  MujocoPlantConfig cfg;
+  cfg.model_path = opt.model_path;
+  cfg.speed = opt.speed;
+  cfg.step.timestep = opt.timestep;
+  cfg.step.integrator = opt.integrator;
+  cfg.step.wave_update_period = 0.0;
+  cfg.perturb = opt.perturb;
+  // The fins are placed at their perturbed angle, not slewed there.
+  cfg.limits.rate_limit = 1e6;
+  if (mjcf_is_six_dof(opt.model_path)) {
+    MujocoPlant6dof plant(cfg);
+    plant.set_heading_hold(false);
+    plant.set_rudder_command(0.0);
+    return identify_on(plant, opt);
+  }
+  MujocoPlant plant(cfg);
+  return identify_on(plant, opt);
 }
 
 Eigen::MatrixXd relative_errors(const Eigen::MatrixXd& identified, const Eigen::MatrixXd& paper,

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "controllers/heading/heading_pid.h"
 #include "controllers/interfaces.h"
 #include "src/ocean/wave_field.h"
 #include "src/physics/frames.h"
@@ -58,6 +59,13 @@ struct MujocoStepSettings {
   bool wave_surge_force = false;
 };
 
+// The 6-DOF model's rudder servo: deflection and slew limits (scenario keys
+// plant.rudder_limit, plant.rudder_rate_limit).
+struct RudderSettings {
+  double limit = 30.0 * M_PI / 180.0;      // [rad]
+  double rate_limit = 5.0 * M_PI / 180.0;  // [rad/s]
+};
+
 struct MujocoPlantConfig {
   std::string model_path;
   double speed = 1.832;  // surge speed the thruster holds [m/s]
@@ -67,6 +75,11 @@ struct MujocoPlantConfig {
   std::shared_ptr<const ocean::WaveField> waves;  // null: calm water
   double wave_scale = 1.0;    // multiplies the waves' kinematics (and so their loads)
   bool hydrodynamics = true;  // false: MuJoCo alone (gravity, servos, thrust)
+  // The 6-DOF model's (src/physics/mujoco_plant_6dof.h); the vertical-plane
+  // model ignores them.
+  RudderSettings rudder;
+  HeadingPidConfig heading;        // its limit is rudder.limit
+  double heading_reference = 0.0;  // psi_ref, the course [rad]
 };
 
 class MujocoPlant final : public Plant {

@@ -6,14 +6,12 @@
 #include <string>
 #include <unordered_map>
 
-#include "src/physics/hydrodynamics.h"
-
 namespace auvdive::physics {
 namespace {
 
 struct Registry {
   std::shared_mutex mutex;
-  std::unordered_map<const mjData*, Hydrodynamics*> by_data;
+  std::unordered_map<const mjData*, PassiveForces*> by_data;
   mjfGeneric previous = nullptr;
 };
 
@@ -24,7 +22,7 @@ Registry& registry() {
 
 void dispatch(const mjModel* m, mjData* d) {
   Registry& r = registry();
-  Hydrodynamics* hydro = nullptr;
+  PassiveForces* hydro = nullptr;
   {
     std::shared_lock lock(r.mutex);
     const auto it = r.by_data.find(d);
@@ -47,7 +45,7 @@ void install_dispatcher() {
 
 }  // namespace
 
-PassiveRegistration::PassiveRegistration(const mjData* d, Hydrodynamics* hydro) : data_(d) {
+PassiveRegistration::PassiveRegistration(const mjData* d, PassiveForces* hydro) : data_(d) {
   install_dispatcher();
   Registry& r = registry();
   std::unique_lock lock(r.mutex);

@@ -11,14 +11,21 @@
 
 namespace auvdive::physics {
 
-class Hydrodynamics;
+// What the dispatcher calls for a registered simulation: adds its forces
+// to d->qfrc_passive (and may complete the mass matrix, see
+// src/physics/hydrodynamics_6dof.h).
+class PassiveForces {
+ public:
+  virtual ~PassiveForces() = default;
+  virtual void apply(const mjModel* m, mjData* d) = 0;
+};
 
-// Registers `hydro` for the simulation `d` while alive; installs the
-// dispatcher on first use. A callback that was installed before is still
-// called for simulations that are not registered.
+// Registers `hydro` (the vertical-plane or the 6-DOF hydrodynamics) for the simulation `d` while
+// alive; installs the dispatcher on first use. A callback that was installed before is still called
+// for simulations that are not registered.
 class PassiveRegistration {
  public:
-  PassiveRegistration(const mjData* d, Hydrodynamics* hydro);
+  PassiveRegistration(const mjData* d, PassiveForces* hydro);
   ~PassiveRegistration();
   PassiveRegistration(const PassiveRegistration&) = delete;
   PassiveRegistration& operator=(const PassiveRegistration&) = delete;

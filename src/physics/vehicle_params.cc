@@ -4,70 +4,10 @@
 #include <stdexcept>
 
 namespace auvdive::physics {
-namespace {
-
-// Looks up the model's named objects and numerics, with messages that
-// name the file and what is missing.
-class ModelReader {
- public:
-  ModelReader(const mjModel* m, const std::string& source) : m_(m), source_(source) {}
-
-  [[noreturn]] void fail(const std::string& what) const {
-    throw std::invalid_argument(source_ + ": " + what);
-  }
-
-  std::vector<double> numeric(const char* name, int size = -1) const {
-    const int id = mj_name2id(m_, mjOBJ_NUMERIC, name);
-    if (id < 0) fail(std::string("missing <custom><numeric name=\"") + name + "\">");
-    const int n = m_->numeric_size[id];
-    if (size >= 0 && n != size) {
-      fail(std::string("numeric \"") + name + "\" needs " + std::to_string(size) + " values, has " +
-           std::to_string(n));
-    }
-    std::vector<double> v(m_->numeric_data + m_->numeric_adr[id],
-                          m_->numeric_data + m_->numeric_adr[id] + n);
-    for (double x : v) {
-      if (!std::isfinite(x)) fail(std::string("numeric \"") + name + "\" is not finite");
-    }
-    return v;
-  }
-
-  double scalar(const char* name) const { return numeric(name, 1)[0]; }
-
-  double positive(const char* name) const {
-    const double v = scalar(name);
-    if (!(v > 0)) fail(std::string("numeric \"") + name + "\" must be > 0");
-    return v;
-  }
-
-  int id(mjtObj type, const char* name, const char* kind) const {
-    const int i = mj_name2id(m_, type, name);
-    if (i < 0) fail(std::string("missing ") + kind + " \"" + name + "\"");
-    return i;
-  }
-
-  int joint(const char* name, int type) const {
-    const int j = id(mjOBJ_JOINT, name, "joint");
-    if (m_->jnt_type[j] != type) {
-      fail(std::string("joint \"") + name + "\" must be a " +
-           (type == mjJNT_SLIDE ? "slide" : "hinge"));
-    }
-    return j;
-  }
-
- private:
-  const mjModel* m_;
-  std::string source_;
-};
-
-}  // namespace
 
 VehicleParams load_vehicle_params(const mjModel* m, const std::string& source) {
   ModelReader r(m, source);
-  VehicleParams p;
-  p.source = source;
-  p.water_density = r.positive("water_density");
-  p.gravity = std::abs(m->opt.gravity[2]);
+  VehicleParams p = load_vehicle_numerics(m, source);
 
   // The hull's three joints, in the order the frame conversion assumes.
   const int hull = r.id(mjOBJ_BODY, "hull", "body");
@@ -100,6 +40,16 @@ VehicleParams load_vehicle_params(const mjModel* m, const std::string& source) {
   p.added_mass_surge = m->dof_armature[p.dof_surge];
   p.added_mass_heave = m->dof_armature[p.dof_heave];
   p.added_inertia_pitch = m->dof_armature[p.dof_pitch];
+  return p;
+}
+
+VehicleParams load_vehicle_numerics(const mjModel* m, const std::string& source) {
+  ModelReader r(m, source);
+  VehicleParams p;
+  p.source = source;
+  p.water_density = r.positive("water_density");
+  p.gravity = std::abs(m->opt.gravity[2]);
+  const int hull = r.id(mjOBJ_BODY, "hull", "body");
 
   // Hull strips.
   p.strip_x = r.numeric("hull_strip_x");

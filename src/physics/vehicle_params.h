@@ -10,6 +10,8 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -76,10 +78,69 @@ struct VehicleParams {
   double drag_scale = 1.0;  // already folded into the coefficients above
 };
 
+// Looks up a loaded model's named objects and numerics; every failure
+// throws std::invalid_argument naming `source` and what is missing or
+// malformed.
+class ModelReader {
+ public:
+  ModelReader(const mjModel* m, const std::string& source) : m_(m), source_(source) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::invalid_argument(source_ + ": " + what);
+  }
+
+  std::vector<double> numeric(const char* name, int size = -1) const {
+    const int id = mj_name2id(m_, mjOBJ_NUMERIC, name);
+    if (id < 0) fail(std::string("missing <custom><numeric name=\"") + name + "\">");
+    const int n = m_->numeric_size[id];
+    if (size >= 0 && n != size) {
+      fail(std::string("numeric \"") + name + "\" needs " + std::to_string(size) + " values, has " +
+           std::to_string(n));
+    }
+    std::vector<double> v(m_->numeric_data + m_->numeric_adr[id],
+                          m_->numeric_data + m_->numeric_adr[id] + n);
+    for (double x : v) {
+      if (!std::isfinite(x)) fail(std::string("numeric \"") + name + "\" is not finite");
+    }
+    return v;
+  }
+
+  double scalar(const char* name) const { return numeric(name, 1)[0]; }
+
+  double positive(const char* name) const {
+    const double v = scalar(name);
+    if (!(v > 0)) fail(std::string("numeric \"") + name + "\" must be > 0");
+    return v;
+  }
+
+  int id(mjtObj type, const char* name, const char* kind) const {
+    const int i = mj_name2id(m_, type, name);
+    if (i < 0) fail(std::string("missing ") + kind + " \"" + name + "\"");
+    return i;
+  }
+
+  int joint(const char* name, int type) const {
+    const int j = id(mjOBJ_JOINT, name, "joint");
+    if (m_->jnt_type[j] != type) {
+      fail(std::string("joint \"") + name + "\" must be a " +
+           (type == mjJNT_SLIDE ? "slide" : "hinge"));
+    }
+    return j;
+  }
+
+ private:
+  const mjModel* m_;
+  std::string source_;
+};
+
 // Reads the parameters of a loaded model. Throws std::invalid_argument
 // naming `source` and the missing or malformed numeric, joint, body or
 // actuator.
 VehicleParams load_vehicle_params(const mjModel* m, const std::string& source);
+// The same without the hull's joints (their addresses and armature are
+// left unset): the numerics, the elevators and the thruster, which the
+// 6-DOF model shares.
+VehicleParams load_vehicle_numerics(const mjModel* m, const std::string& source);
 
 // Multiplicative perturbations of a loaded vehicle (1 = as modelled), and
 // shifts of the centre of gravity.
@@ -92,6 +153,11 @@ struct VehiclePerturbation {
   double fin_area = 1.0;
   double cg_x = 0.0;  // forward [m]
   double cg_z = 0.0;  // down [m]
+  // The 6-DOF model's (src/physics/hydrodynamics_6dof.h; the vertical-plane
+  // model has none of these and ignores them):
+  double bg = 1.0;            // BG, by moving the centre of gravity vertically
+  double rudder_area = 1.0;   // rudder blades' area
+  double roll_damping = 1.0;  // the hull's linear roll damping
 };
 
 // Applies a perturbation to the model and its parameters (call before

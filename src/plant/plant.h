@@ -44,7 +44,7 @@ class Plant {
   // kMaxPlantLogColumns; the paper plant has none), and their values now.
   virtual std::span<const char* const> log_columns() const { return {}; }
   virtual void log_values(double* out) const { (void)out; }
-  static constexpr int kMaxPlantLogColumns = 4;
+  static constexpr int kMaxPlantLogColumns = 12;
   // The generalized coordinates a renderer replays (MuJoCo's qpos); empty
   // for a plant with nothing to draw.
   virtual std::span<const double> configuration() const { return {}; }

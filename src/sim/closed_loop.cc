@@ -12,7 +12,7 @@
 #include "controllers/mpc/offset_free_pc_nmol.h"
 #include "controllers/mpc/pc_nmol.h"
 #include "controllers/observer/observer_factory.h"
-#include "src/physics/mujoco_plant.h"
+#include "src/physics/mujoco_plant_6dof.h"
 #include "src/plant/paper_plant.h"
 #include "src/sim/interrupt.h"
 #include "src/sim/plugin_controller.h"
@@ -44,7 +44,7 @@ class PlantStateObserver final : public Observer {
 std::unique_ptr<Plant> make_plant(const RunModel& m) {
   if (m.plant == PlantType::kPaper) return std::make_unique<PaperModelPlant>(m.paper_plant);
   try {
-    return std::make_unique<physics::MujocoPlant>(m.mujoco_plant);
+    return physics::make_mujoco_plant(m.mujoco_plant);
   } catch (const std::invalid_argument& e) {
     // an MJCF that does not load is bad input, like a scenario error
     throw ScenarioError(m.scenario.source + ": plant.model: " + e.what());

@@ -239,9 +239,6 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
     scenario_yaml = scenario_to_yaml(resolved);
     failures.attempt([&] { write_output_file(opt.out_dir + "/scenario.yaml", scenario_yaml); });
     log.open(opt.out_dir + "/log.csv");
-    log.write(log_csv_header(s.plant.type == PlantType::kMujoco
-                                 ? physics::MujocoPlant::plant_log_columns()
-                                 : std::span<const char* const>{}));
   }
 
   // plants with something to draw also record the trajectory (their
@@ -252,6 +249,8 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
   LoopHooks hooks;
   hooks.command = opt.command;
   hooks.on_start = [&](ClosedLoop& loop) {
+    // the header names the columns of the plant actually built
+    if (log.is_open()) log.write(log_csv_header(loop.plant().log_columns()));
     const int nq = static_cast<int>(loop.plant().configuration().size());
     if (opt.out_dir.empty() || nq == 0) return;
     failures.attempt([&] {

@@ -49,6 +49,9 @@ RunModel build_run_model(const Scenario& s) {
     // waves.load_scale scales the sea the vehicle feels (kinematics, so
     // the loads follow); the rendered sea is the unscaled WaveField.
     c.wave_scale = s.waves.load_scale;
+    c.rudder = s.plant.rudder;
+    c.heading = s.controller.heading;
+    c.heading_reference = 0.0;  // straight along the course
   }
 
   m.sensors = s.sensors;

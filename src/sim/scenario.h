@@ -51,6 +51,7 @@ struct ScenarioPlant {
   PlantType type = PlantType::kPaper;
   std::string model = "models/dolphin_mk2.xml";  // MJCF, relative to the scenario's directory
   physics::MujocoStepSettings mujoco;            // timestep, integrator, wave_update_period
+  physics::RudderSettings rudder;                // the 6-DOF model's rudder servo limits
   // Most physics steps a run may take (duration / timestep; the paper plant
   // steps once per control period): a typo such as duration = 1e6 with
   // timestep = 1e-5 is refused instead of running for days. The default,
@@ -84,6 +85,9 @@ struct ScenarioController {
   PcNmolConfig predictive{.hildreth_relaxation = 1.7};
   NpcConfig npc;  // its solver settings: max_iterations, max_time, tolerance, force_failure
   PidConfig pid;  // its gains
+  // The 6-DOF model's heading hold on the rudder (controller.heading.*);
+  // the vertical-plane plants have no rudder and ignore it.
+  HeadingPidConfig heading;
   // PC-NMOL's disturbance model (controller.disturbance.*): none (the
   // paper's), or an augmented observer's estimate of the wave load used in
   // the prediction (controllers/mpc/offset_free_pc_nmol.h). Other
