@@ -1,6 +1,7 @@
 // The MuJoCo vehicle's step with and without the hydrodynamics, where the
 // time goes (wave sampling, loads), and 100 s of the sea-state-3 dive at
-// 1 kHz physics as a real-time factor.
+// 1 kHz physics as a real-time factor, for the vertical-plane model and
+// the 6-DOF model (models/dolphin_mk2_6dof.xml, the *6dof benchmarks).
 //
 //   build-*/physics_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
@@ -10,11 +11,13 @@
 #include <memory>
 
 #include "src/physics/mujoco_plant.h"
+#include "src/physics/mujoco_plant_6dof.h"
 
 namespace auvdive::physics {
 namespace {
 
 const std::string kModel = std::string(AUVDIVE_SOURCE_DIR) + "/models/dolphin_mk2.xml";
+const std::string kModel6dof = std::string(AUVDIVE_SOURCE_DIR) + "/models/dolphin_mk2_6dof.xml";
 
 std::shared_ptr<const ocean::WaveField> sea_state_3() {
   static const auto waves = std::make_shared<const ocean::WaveField>(ocean::SeaSpec{});
@@ -151,6 +154,50 @@ void BM_Dive100sSeaState3(benchmark::State& state) {
   state.counters["realtime_factor"] = factor;
 }
 BENCHMARK(BM_Dive100sSeaState3)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// One 6-DOF plant step in the paper's sea (45 deg), heading hold off.
+void BM_PlantStepSeaState3_6dof(benchmark::State& state) {
+  MujocoPlantConfig c = config(true, sea_state_3(), 0.02);
+  c.model_path = kModel6dof;
+  MujocoPlant6dof plant(c);
+  plant.reset(Vector4(0, 0, 3.5, 0));
+  long k = 0;
+  for (auto _ : state) {
+    if (!plant.step(Vector2(0.1 * ((k >> 10) & 1), -0.05))) {
+      state.SkipWithError(plant.failure().c_str());
+      break;
+    }
+    ++k;
+  }
+  state.counters["sim_s_per_wall_s"] = benchmark::Counter(
+      static_cast<double>(k) * plant.model()->opt.timestep, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PlantStepSeaState3_6dof);
+
+// The 6-DOF model's 100 s dive in the paper's sea with the heading hold on
+// (the same elevator schedule as BM_Dive100sSeaState3).
+void BM_Dive100sSeaState3_6dof(benchmark::State& state) {
+  double factor = 0;
+  for (auto _ : state) {
+    MujocoPlantConfig c = config(true, sea_state_3(), 0.02);
+    c.model_path = kModel6dof;
+    MujocoPlant6dof plant(c);
+    plant.reset(Vector4(0, 0, 0.0, 0));
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < 1000; ++k) {
+      const Vector2 u(k < 300 ? 0.3 : 0.0, k < 300 ? -0.1 : 0.05);
+      if (!plant.advance(u, 0.1)) {
+        state.SkipWithError(plant.failure().c_str());
+        return;
+      }
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    factor = 100.0 / wall;
+  }
+  state.counters["realtime_factor"] = factor;
+}
+BENCHMARK(BM_Dive100sSeaState3_6dof)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace auvdive::physics

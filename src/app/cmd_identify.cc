@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "src/app/commands.h"
 #include "src/physics/identify.h"
+#include "src/physics/mujoco_plant_6dof.h"
 #include "src/plant/paper_model.h"
 
 namespace auvdive::app {
@@ -72,6 +74,14 @@ int identify_command(const IdentifyArgs& a) {
     std::fprintf(stderr, "auvdive identify: %s: %s\n", a.model.c_str(), e.what());
     return 1;
   }
+  // A 6-DOF model: its lateral plane too.
+  std::optional<physics::IdentifiedLateral> lat;
+  try {
+    if (physics::mjcf_is_six_dof(a.model)) lat = physics::identify_lateral_model(opt);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "auvdive identify: %s: lateral plane: %s\n", a.model.c_str(), e.what());
+    return 1;
+  }
   const DiveModel paper = paper_model();
   const Matrix4 paper_Ac = continuous_A(paper);
   const Matrix42 paper_Bc = continuous_B(paper);
@@ -105,6 +115,13 @@ int identify_command(const IdentifyArgs& a) {
     j["max_relative_error"] = worst;
     j["fit_residual_rms"] = id.fit_residual_rms;
     j["runs"] = id.runs;
+    if (lat) {
+      j["lateral_state_order"] = {"v", "p", "r", "phi"};
+      j["lateral_input"] = "rudder";
+      j["lateral_Ac"] = matrix_json(lat->Ac);
+      j["lateral_Bc"] = matrix_json(lat->Bc);
+      j["lateral_fit_residual_rms"] = lat->fit_residual_rms;
+    }
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
@@ -130,6 +147,15 @@ int identify_command(const IdentifyArgs& a) {
   print_matrix("relative error of Ac, entries with |paper| >= 0.05 (%)", err_A * 100.0, "%10.1f");
   print_matrix("relative error of Bc, entries with |paper| >= 0.05 (%)", err_B * 100.0, "%10.1f");
   std::printf("\nlargest relative error: %.1f %%\n", worst * 100.0);
+  if (lat) {
+    std::printf(
+        "\nLateral plane (6-DOF model): x = [v, p, r, phi] (SNAME: v starboard +, phi "
+        "starboard down +), u = rudder (rad, + turns the nose to starboard); %d runs "
+        "(residual %.2e).\n\n",
+        lat->runs, lat->fit_residual_rms);
+    print_matrix("Ac lateral (identified)", lat->Ac, "%10.4f");
+    print_matrix("Bc lateral (identified)", lat->Bc, "%10.4f");
+  }
   return 0;
 }
 

@@ -102,6 +102,79 @@ IdentifiedModel identify_dive_model(const IdentifyOptions& opt) {
   return identify_on(plant, opt);
 }
 
+IdentifiedLateral identify_lateral_model(const IdentifyOptions& opt) {
+  if (!mjcf_is_six_dof(opt.model_path)) {
+    throw std::invalid_argument(opt.model_path +
+                                ": not a 6-DOF model (no sway, yaw and roll joints): no lateral "
+                                "plane to identify");
+  }
+  MujocoPlantConfig cfg;
+  cfg.model_path = opt.model_path;
+  cfg.speed = opt.speed;
+  cfg.step.timestep = opt.timestep;
+  cfg.step.integrator = opt.integrator;
+  cfg.step.wave_update_period = 0.0;
+  cfg.perturb = opt.perturb;
+  cfg.limits.rate_limit = 1e6;
+  cfg.rudder.rate_limit = 1e6;
+  MujocoPlant6dof plant(cfg);
+  plant.set_heading_hold(false);
+  const double amp[5] = {opt.amp_w, 0.01, opt.amp_q, opt.amp_theta, opt.amp_fin};
+  auto lateral = [](const Pose6& p) { return Eigen::Vector4d(p.v, p.p, p.r, p.roll); };
+  auto run = [&](const Eigen::Matrix<double, 5, 1>& v) -> Eigen::Vector4d {
+    plant.reset(Vector4(0.0, 0.0, opt.depth, 0.0));
+    Pose6 p = plant.pose();
+    p.v = v[0];
+    p.p = v[1];
+    p.r = v[2];
+    p.roll = v[3];
+    plant.set_pose(p, Vector2::Zero(), v[4]);
+    if (!plant.advance(Vector2::Zero(), opt.Ts)) {
+      throw std::runtime_error("identify: MuJoCo run failed: " + plant.failure());
+    }
+    return lateral(plant.pose());
+  };
+  std::vector<Eigen::Matrix<double, 5, 1>> design;
+  for (int i = 0; i < 5; ++i) {
+    for (double sign : {1.0, -1.0}) {
+      Eigen::Matrix<double, 5, 1> v = Eigen::Matrix<double, 5, 1>::Zero();
+      v[i] = sign * amp[i];
+      design.push_back(v);
+    }
+  }
+  std::mt19937_64 rng(opt.seed);
+  auto unit = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2.0 - 1.0; };
+  for (int r = 0; r < opt.random_runs; ++r) {
+    Eigen::Matrix<double, 5, 1> v;
+    for (int i = 0; i < 5; ++i) v[i] = unit() * amp[i];
+    design.push_back(v);
+  }
+  const int n = static_cast<int>(design.size()) + 1;
+  Eigen::MatrixXd Phi(n, 6), Y(n, 4);
+  for (int r = 0; r < n; ++r) {
+    const Eigen::Matrix<double, 5, 1> v =
+        r == 0 ? Eigen::Matrix<double, 5, 1>::Zero() : design[r - 1];
+    const Eigen::Vector4d x1 = run(v);
+    Phi.row(r) << v.transpose(), 1.0;
+    Y.row(r) = (x1 - v.head<4>()).transpose();
+  }
+  const Eigen::MatrixXd theta = Phi.colPivHouseholderQr().solve(Y);  // 6 x 4
+  IdentifiedLateral out;
+  out.runs = n;
+  const Matrix4 A = Matrix4::Identity() + theta.topRows(4).transpose();
+  const Eigen::Vector4d B = theta.row(4).transpose();
+  out.drift = theta.row(5).transpose();
+  out.fit_residual_rms = std::sqrt((Phi * theta - Y).squaredNorm() / (4.0 * n));
+  out.Ac = A.log() / opt.Ts;
+  Matrix4 phi = Matrix4::Zero(), term = Matrix4::Identity() * opt.Ts;
+  for (int k = 1; k < 20; ++k) {
+    phi += term;
+    term = term * out.Ac * opt.Ts / static_cast<double>(k + 1);
+  }
+  out.Bc = phi.colPivHouseholderQr().solve(B);
+  return out;
+}
+
 Eigen::MatrixXd relative_errors(const Eigen::MatrixXd& identified, const Eigen::MatrixXd& paper,
                                 double threshold) {
   Eigen::MatrixXd e(paper.rows(), paper.cols());

@@ -41,8 +41,25 @@ struct IdentifiedModel {
 };
 
 // Throws std::invalid_argument when the model does not load, and
-// std::runtime_error when a run fails.
+// std::runtime_error when a run fails. On a 6-DOF model the lateral motion
+// stays zero (rudder held at zero) and this is its vertical plane.
 IdentifiedModel identify_dive_model(const IdentifyOptions& opt);
+
+// The 6-DOF model's lateral plane about the same operating point, fitted
+// the same way: x = [v, p, r, phi] (SNAME sway velocity, roll rate, yaw
+// rate, roll), u = rudder (rad, positive turns the nose to starboard).
+// Amplitudes: v opt.amp_w, p 0.01 rad/s, r opt.amp_q, phi opt.amp_theta,
+// rudder opt.amp_fin.
+struct IdentifiedLateral {
+  Matrix4 Ac;             // continuous, log(A_flow) / Ts
+  Eigen::Vector4d Bc;     // continuous
+  Eigen::Vector4d drift;  // x(k+1) - x(k) at the operating point
+  double fit_residual_rms = 0;
+  int runs = 0;
+};
+// Throws std::invalid_argument when the model does not load or is not a
+// 6-DOF model, std::runtime_error when a run fails.
+IdentifiedLateral identify_lateral_model(const IdentifyOptions& opt);
 
 // |identified - paper| / |paper| entrywise where |paper| >= threshold,
 // NaN elsewhere.

@@ -449,5 +449,49 @@ TEST(SixDof, VerticalPlaneIdentifiesWithinFivePercentOfThePaper) {
   EXPECT_LT(id.drift.cwiseAbs().maxCoeff(), 1e-4);
 }
 
+TEST(SixDof, LateralIdentificationFindsTheRudderYawAuthority) {
+  // r' from the rudder: N_delta / I_z', N_delta = x_r (-1/2 rho U^2 S CL_alpha)
+  // (x_r < 0: positive rudder turns the nose to starboard).
+  IdentifyOptions opt;
+  opt.model_path = kModel;
+  const IdentifiedLateral lat = identify_lateral_model(opt);
+  MujocoPlant6dof plant(config());
+  plant.reset(Vector4(0, 0, opt.depth, 0));
+  const mjModel* m = plant.model();
+  std::vector<mjtNum> M(m->nv * m->nv);
+  mj_fullM(m, M.data(), plant.data()->qM);
+  const double Iz = M[3 * m->nv + 3];  // the yaw hinge's rigid and added inertia
+  const FinParams& f = plant.params().rudder;
+  const double N_delta = -f.x * 0.5 * plant.params().base.water_density * opt.speed * opt.speed *
+                         f.area * f.lift_slope;
+  EXPECT_GT(N_delta, 0.0);
+  EXPECT_NEAR(lat.Bc[2], N_delta / Iz, 0.03 * N_delta / Iz);
+  // Roll: a restoring stiffness, a yaw rate that is damped.
+  EXPECT_LT(lat.Ac(1, 3), 0.0);
+  EXPECT_LT(lat.Ac(2, 2), 0.0);
+  EXPECT_LT(lat.fit_residual_rms, 1e-4);
+  EXPECT_THROW(identify_lateral_model(IdentifyOptions{
+                   .model_path = std::string(AUVDIVE_SOURCE_DIR) + "/models/dolphin_mk2.xml"}),
+               std::invalid_argument);
+}
+
+TEST(SixDof, HeadingHoldBringsTheVehicleBackToItsCourse) {
+  MujocoPlant6dof plant(config());
+  plant.reset(Vector4(0, 0, 3.5, 0));
+  Pose6 p = plant.pose();
+  p.yaw = 10.0 * kDeg;
+  plant.set_pose(p);
+  double max_rudder = 0;
+  for (int k = 0; k < 600; ++k) {
+    ASSERT_TRUE(plant.advance(Vector2::Zero(), 0.1)) << plant.failure();
+    max_rudder = std::max(max_rudder, std::abs(plant.rudder()));
+  }
+  EXPECT_LT(std::abs(plant.pose().yaw), 0.5 * kDeg);
+  EXPECT_GT(max_rudder, 2.0 * kDeg);          // it steered
+  EXPECT_LE(max_rudder, 30.0 * kDeg + 1e-3);  // within the rudder's limit
+  EXPECT_NEAR(wrapped_heading_error(3.0 * M_PI / 2, 0.0), -M_PI / 2, 1e-12);
+  EXPECT_NEAR(wrapped_heading_error(-M_PI, 0.0), M_PI, 1e-12);
+}
+
 }  // namespace
 }  // namespace auvdive::physics
