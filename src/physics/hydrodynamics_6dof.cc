@@ -81,13 +81,18 @@ Pose6 Pose6::from_vertical(const SnamePose& s) {
 }
 
 Matrix3d body_to_earth(const Pose6& p) {
-  return (Eigen::AngleAxisd(p.yaw, Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(p.pitch, Vector3d::UnitY()) *
-          Eigen::AngleAxisd(p.roll, Vector3d::UnitX()))
-      .toRotationMatrix();
+  // Rz(psi) Ry(theta) Rx(phi), written out.
+  const double cf = std::cos(p.roll), sf = std::sin(p.roll);
+  const double ct = std::cos(p.pitch), st = std::sin(p.pitch);
+  const double cp = std::cos(p.yaw), sp = std::sin(p.yaw);
+  Matrix3d R;
+  R << cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf,  //
+      sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf,   //
+      -st, ct * sf, ct * cf;
+  return R;
 }
 
-Pose6 pose6_from_mujoco(const double qpos[6], const double qvel[6]) {
+Pose6 pose6_from_mujoco(const double qpos[6], const double qvel[6], Matrix6* J) {
   Pose6 p;
   p.x = qpos[0];
   p.y = -qpos[1];
@@ -97,7 +102,9 @@ Pose6 pose6_from_mujoco(const double qpos[6], const double qvel[6]) {
   p.roll = qpos[5];
   Vector6 qv;
   for (int i = 0; i < 6; ++i) qv[i] = qvel[i];
-  const Vector6 nu = velocity_jacobian(p) * qv;
+  const Matrix6 jac = velocity_jacobian(p);
+  if (J) *J = jac;
+  const Vector6 nu = jac * qv;
   p.u = nu[0];
   p.v = nu[1];
   p.w = nu[2];
@@ -462,7 +469,7 @@ void Hydrodynamics6dof::hull_and_mast(const Pose6& pose, const Matrix3d& Rt,
     if (sub.fraction <= 0) continue;
     const Vector3d vw = Rt * fluid_velocity(k), aw = Rt * fluid_acceleration(k);
     const Vector3d rel = vw - (nu + omega.cross(r));
-    const double speed = std::hypot(rel[1], rel[2]);
+    const double speed = std::sqrt(rel[1] * rel[1] + rel[2] * rel[2]);
     const double drag = ocean::morison_strip_force(D, dx, speed, 0.0, morison, rho);
     Vector3d F(0, 0, 0);
     if (speed > 0) {
@@ -519,7 +526,7 @@ HydroLoads6 Hydrodynamics6dof::compute(const Pose6& pose, const double deflectio
   hull_and_mast(pose, Rt, kin, calm, &L, &wet_volume, &vw_mean);
   const double wet = volume_ > 0 ? wet_volume / volume_ : 0.0;
   L.hull_submerged_fraction = wet;
-  if (!calm) {
+  if (!calm && track_wave_) {
     // The waves' part: the same pose in still water, subtracted.
     HydroLoads6 S;
     double sv;
@@ -617,13 +624,13 @@ HydroLoads6 Hydrodynamics6dof::compute(const Pose6& pose, const double deflectio
 
 void Hydrodynamics6dof::apply(const mjModel* m, mjData* d) {
   const int d0 = params_.dof0;
-  const Pose6 pose = pose6_from_mujoco(d->qpos + params_.qpos0, d->qvel + d0);
+  Matrix6 J;
+  const Pose6 pose = pose6_from_mujoco(d->qpos + params_.qpos0, d->qvel + d0, &J);
   const VehicleParams& P = params_.base;
   const double deflections[3] = {fin_deflection_from_hinge(d->qpos[P.fins[0].joint_qpos]),
                                  fin_deflection_from_hinge(d->qpos[P.fins[1].joint_qpos]),
                                  d->qpos[params_.rudder.joint_qpos]};
   last_ = loads(d->time, pose, deflections);
-  const Matrix6 J = velocity_jacobian(pose);
   const Vector6 Q = J.transpose() * last_.total.f;
   for (int i = 0; i < 6; ++i) d->qfrc_passive[d0 + i] += Q[i];
   // The added mass into the hull's block of the mass matrix: the hull's

@@ -95,7 +95,8 @@ Eigen::Matrix3d body_to_earth(const Pose6& p);
 
 // The hull's six MuJoCo coordinates (qpos and qvel of surge, sway, heave,
 // yaw, pitch, roll) and back.
-Pose6 pose6_from_mujoco(const double qpos[6], const double qvel[6]);
+// J (if not null) receives velocity_jacobian at the pose.
+Pose6 pose6_from_mujoco(const double qpos[6], const double qvel[6], Matrix6* J = nullptr);
 void mujoco_from_pose6(const Pose6& p, double qpos[6], double qvel[6]);
 // nu = J qvel for the hull's six MuJoCo dofs at a pose.
 Matrix6 velocity_jacobian(const Pose6& p);
@@ -177,6 +178,10 @@ class Hydrodynamics6dof final : public PassiveForces {
   // into d->qM (refactored).
   void apply(const mjModel* m, mjData* d) override;
   const HydroLoads6& last() const { return last_; }
+  // Whether loads() computes HydroLoads6::wave (a second pass over the
+  // strips in still water; zero when off). On by default; the plant turns
+  // it off for the physics steps whose loads nobody logs.
+  void set_wave_loads_tracked(bool on) { track_wave_ = on; }
 
   // Water kinematics at the sample points now (strips, mast segments).
   const std::vector<ocean::PointKinematics>& kinematics(double t, const Pose6& pose);
@@ -212,6 +217,7 @@ class Hydrodynamics6dof final : public PassiveForces {
   OnLine fin_line_[2], rudder_line_;
   Matrix6 added_mass_ = Matrix6::Zero(), added_mass_rate_ = Matrix6::Zero();
   bool added_mass_set_ = false;
+  bool track_wave_ = true;
   // Kinematics window (as Hydrodynamics).
   double a_t_ = 0, b_t_ = 0;
   std::vector<ocean::PointKinematics> a_k_, b_k_, now_;

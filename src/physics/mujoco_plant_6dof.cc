@@ -75,9 +75,9 @@ double MujocoPlant6dof::trim_thrust(const Pose6& pose) const {
   return -(L.axial.f[0] + L.fins[0].f[0] + L.fins[1].f[0] + L.rudder.f[0]);
 }
 
-void MujocoPlant6dof::follow_wetted_hull(double dt) {
+void MujocoPlant6dof::follow_wetted_hull(double dt, const Pose6& now) {
   if (!registration_) return;
-  hydro_->set_added_mass(hydro_->wetted_added_mass(data_->time, pose()), dt);
+  hydro_->set_added_mass(hydro_->wetted_added_mass(data_->time, now), dt);
 }
 
 void MujocoPlant6dof::reset(const Vector4& x0) {
@@ -112,7 +112,7 @@ void MujocoPlant6dof::set_pose(const Pose6& p, const Vector2& fin_angles, double
   thrust_ff_ = trim_thrust(p);
   thrust_integral_ = 0.0;
   hydro_->reset();
-  follow_wetted_hull(0.0);
+  follow_wetted_hull(0.0, pose());
   mj_forward(model_.get(), d);
 }
 
@@ -180,14 +180,15 @@ bool MujocoPlant6dof::step(const Vector2& u_cmd) {
   }
   rudder_ref_ = slew(rudder_ref_, rudder_cmd_, config_.rudder, dt);
   d->ctrl[P.rudder.servo] = rudder_ref_;
-  const double error = speed_ - pose().u;
+  const Pose6 now = pose();
+  const double error = speed_ - now.u;
   const double unclamped =
       thrust_ff_ + P.base.thrust_kp * error + P.base.thrust_ki * thrust_integral_;
   thrust_ = std::clamp(unclamped, -P.base.thrust_max, P.base.thrust_max);
   if (thrust_ == unclamped) thrust_integral_ += error * dt;
   d->ctrl[P.base.thruster] = thrust_;
   const double t_after = d->time + dt;
-  follow_wetted_hull(dt);
+  follow_wetted_hull(dt, now);
   mj_step(m, d);
   check_health(t_after);
   if (!failure_.empty()) return false;
@@ -204,8 +205,14 @@ bool MujocoPlant6dof::advance(const Vector2& u_cmd, double period) {
     rudder_cmd_ =
         heading_pid_.command(wrapped_heading_error(p.yaw, config_.heading_reference), p.r, period);
   }
+  // Only the period's last step's loads are logged: the others skip the
+  // waves' share (a second pass over the strips).
   for (long i = 0; i < steps; ++i) {
-    if (!step(u_cmd)) return false;
+    hydro_->set_wave_loads_tracked(i + 1 == steps);
+    if (!step(u_cmd)) {
+      hydro_->set_wave_loads_tracked(true);
+      return false;
+    }
   }
   return true;
 }

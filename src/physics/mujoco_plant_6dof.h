@@ -71,7 +71,7 @@ class MujocoPlant6dof final : public Plant {
  private:
   void check_health(double t_after);
   double trim_thrust(const Pose6& pose) const;
-  void follow_wetted_hull(double dt);
+  void follow_wetted_hull(double dt, const Pose6& now);
 
   MujocoPlantConfig config_;
   ModelPtr model_;
