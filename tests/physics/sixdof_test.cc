@@ -428,6 +428,81 @@ TEST_P(SixDofEnergy, CalmWaterEnergyNeverRisesBeyondTheIntegrationError) {
 
 INSTANTIATE_TEST_SUITE_P(Calm, SixDofEnergy, ::testing::Values(0, 1));
 
+// The MJCF with every dissipative or lifting term switched off (drag,
+// hull lift, fins, rudder, roll damping, hinge damping, thrust): what
+// remains (rigid body, added mass, gravity, buoyancy, servo springs) is
+// conservative, so the energy may change only by the integrator's error.
+std::string conservative_model() {
+  std::ifstream in(kModel);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string xml = ss.str();
+  const std::pair<std::string, std::string> edits[] = {
+      {"name=\"hull_cross_flow_cd\" data=\"0.65\"", "name=\"hull_cross_flow_cd\" data=\"0\""},
+      {"name=\"hull_axial_cd\" data=\"0.2\"", "name=\"hull_axial_cd\" data=\"0\""},
+      {"data=\"-0.0403446 -0.0132464 -0.023005 -0.0021707\"", "data=\"0 0 0 0\""},
+      {"name=\"mast_axial_cd\" data=\"0.05\"", "name=\"mast_axial_cd\" data=\"0\""},
+      {"name=\"fin_area\" data=\"0.232979 0.136531\"", "name=\"fin_area\" data=\"0 0\""},
+      {"name=\"roll_damping\" data=\"100\"", "name=\"roll_damping\" data=\"0\""},
+      {"name=\"mast_side_cd\" data=\"1.0\"", "name=\"mast_side_cd\" data=\"0\""},
+      {"name=\"rudder_area\" data=\"0.136531\"", "name=\"rudder_area\" data=\"0\""},
+      {"name=\"thruster_gains\" data=\"3000 1000\"", "name=\"thruster_gains\" data=\"0 0\""}};
+  for (const auto& [from, to] : edits) {
+    const auto at = xml.find(from);
+    if (at == std::string::npos) return "";
+    xml.replace(at, from.size(), to);
+  }
+  for (std::size_t at; (at = xml.find("damping=\"19\"")) != std::string::npos;) {
+    xml.replace(at, 12, "damping=\"0\"");
+  }
+  const auto path = std::filesystem::temp_directory_path() / "auvdive_6dof_conservative.xml";
+  std::ofstream(path) << xml;
+  return path.string();
+}
+
+TEST(SixDof, ConservativeHullKeepsItsEnergyToFirstOrderInTheStep) {
+  // Sideslipping, heaving, rolling, pitching and yawing at an attitude,
+  // deep: the added mass's inertia and velocity terms must do no work, so
+  // the largest energy change over 4 s halves with the step (semi-implicit
+  // Euler, first order); a term that works would not shrink.
+  const std::string model = conservative_model();
+  ASSERT_FALSE(model.empty());
+  Pose6 s;
+  s.depth = 8.0;
+  s.u = 1.0;
+  s.v = 0.4;
+  s.w = -0.3;
+  s.p = 0.3;
+  s.q = 0.05;
+  s.r = 0.1;
+  s.yaw = 0.7;
+  s.pitch = 0.1;
+  s.roll = -0.3;
+  auto drift = [&](double dt) {
+    MujocoPlantConfig c;
+    c.model_path = model;
+    c.speed = 0.0;
+    c.step.timestep = dt;
+    MujocoPlant6dof plant(c);
+    plant.set_heading_hold(false);
+    plant.set_pose(s);
+    ModelPtr probe_m(mj_copyModel(nullptr, plant.model()));
+    probe_m->opt.enableflags |= mjENBL_ENERGY;
+    DataPtr probe_d(mj_makeData(probe_m.get()));
+    const double e0 = energy(plant, probe_m.get(), probe_d.get());
+    double worst = 0;
+    for (int k = 0; k < 80; ++k) {
+      EXPECT_TRUE(plant.advance(Vector2::Zero(), 0.05)) << plant.failure();
+      worst = std::max(worst, std::abs(energy(plant, probe_m.get(), probe_d.get()) - e0));
+    }
+    return std::pair(worst, e0);
+  };
+  const auto [d1, e0] = drift(0.001);
+  const auto [d2, e0_half] = drift(0.0005);
+  EXPECT_LT(d2, 0.7 * d1) << "energy change " << d1 << " J at 1 ms, " << d2 << " J at 0.5 ms";
+  EXPECT_LT(d1, 1e-3 * e0) << "of " << e0 << " J";
+}
+
 TEST(SixDof, VerticalPlaneIdentifiesWithinFivePercentOfThePaper) {
   IdentifyOptions opt;
   opt.model_path = kModel;
