@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "src/ocean/wave_field.h"
+#include "src/physics/buoyancy.h"
 #include "src/physics/fin_lift.h"
 #include "src/physics/hydrodynamics_6dof.h"
 #include "src/physics/identify.h"
@@ -338,10 +339,23 @@ std::string thruster_off_model() {
   return path.string();
 }
 
-// Mechanical energy of the submerged vehicle: MuJoCo's rigid-body kinetic
-// and gravity energy, 1/2 nu^T M_A nu, the (constant, submerged) strips'
-// and mast's buoyancy potential B depth, and the servos' springs.
-double energy(const MujocoPlant6dof& plant, mjModel* probe_m, mjData* probe_d) {
+// Simpson's rule over [a, b] (zero if b <= a).
+template <typename F>
+double integral(F f, double a, double b) {
+  if (b <= a) return 0.0;
+  const int n = 400;
+  const double h = (b - a) / n;
+  double sum = f(a) + f(b);
+  for (int i = 1; i < n; ++i) sum += f(a + i * h) * (i % 2 ? 4.0 : 2.0);
+  return sum * h / 3.0;
+}
+
+// Mechanical energy in calm water: MuJoCo's rigid-body kinetic and gravity
+// energy, 1/2 nu^T M_A nu with the wetted added mass at the current pose,
+// the buoyancy's potential rho g sum dx G(h) with G' = the strip's
+// submerged area (any roll: the sections are circles) and the mast's
+// likewise, and the servos' springs.
+double energy(MujocoPlant6dof& plant, mjModel* probe_m, mjData* probe_d) {
   const mjData* src = plant.data();
   for (int i = 0; i < probe_m->nq; ++i) probe_d->qpos[i] = src->qpos[i];
   for (int i = 0; i < probe_m->nv; ++i) probe_d->qvel[i] = src->qvel[i];
@@ -350,19 +364,26 @@ double energy(const MujocoPlant6dof& plant, mjModel* probe_m, mjData* probe_d) {
   const Pose6 p = plant.pose();
   Vector6 nu;
   nu << p.u, p.v, p.w, p.p, p.q, p.r;
-  const double added = 0.5 * nu.dot(plant.hydrodynamics().added_mass() * nu);
+  const double added = 0.5 * nu.dot(plant.hydrodynamics().wetted_added_mass(plant.time(), p) * nu);
   const Eigen::Matrix3d R = body_to_earth(p);
   const double rho_g = P.base.water_density * P.base.gravity;
   double buoyancy = 0;
   for (std::size_t i = 0; i < P.base.strip_x.size(); ++i) {
     const double r = 0.5 * P.base.strip_diameter[i];
-    const double depth =
-        p.depth + R.row(2).dot(Eigen::Vector3d(P.base.strip_x[i], 0, P.base.axis_z));
-    buoyancy += rho_g * M_PI * r * r * P.base.strip_length[i] * depth;
+    const double h = p.depth + R.row(2).dot(Eigen::Vector3d(P.base.strip_x[i], 0, P.base.axis_z));
+    const double wet =
+        integral([r](double z) { return submerged_circle(r, z).area; }, -r, std::min(h, r));
+    buoyancy += rho_g * P.base.strip_length[i] * (wet + M_PI * r * r * std::max(0.0, h - r));
   }
-  const double zc = 0.5 * (P.base.mast_base_z + P.base.mast_top_z);
-  buoyancy += rho_g * P.base.mast_section_area * (P.base.mast_base_z - P.base.mast_top_z) *
-              (p.depth + R.row(2).dot(Eigen::Vector3d(P.base.mast_x, 0, zc)));
+  const double L = P.base.mast_base_z - P.base.mast_top_z;
+  const double base = p.depth + R.row(2).dot(Eigen::Vector3d(P.base.mast_x, 0, P.base.mast_base_z));
+  const double up = R(2, 2);
+  const double rise = L * up;
+  const double top = std::min(base, rise + 0.1);
+  buoyancy +=
+      rho_g * P.base.mast_section_area *
+      (integral([&](double z) { return submerged_strut(L, z, up, 0.02).length; }, -0.1, top) +
+       L * std::max(0.0, base - top));
   double springs = 0;
   for (int s : {P.base.fins[0].servo, P.base.fins[1].servo, P.rudder.servo}) {
     const int j = probe_m->actuator_trnid[2 * s];
@@ -403,6 +424,18 @@ TEST_P(SixDofEnergy, CalmWaterEnergyNeverRisesBeyondTheIntegrationError) {
     s.p = 0.3;
     s.r = 0.1;
     s.roll = 0.2;
+  } else if (GetParam() == 2) {  // dropped rolled from 1 m above the surface
+    s.depth = -1.0;
+    s.roll = 0.2;
+    s.yaw = 0.5;
+  } else if (GetParam() == 3) {  // half wet, rising, rolling and sideslipping through it
+    s.depth = 0.2;
+    s.u = 0.5;
+    s.v = 0.2;
+    s.w = -0.4;
+    s.p = 0.1;
+    s.q = 0.03;
+    s.roll = 0.1;
   } else {  // sideslipping, heaving, pitching at an attitude
     s.u = 1.0;
     s.v = 0.4;
@@ -426,7 +459,7 @@ TEST_P(SixDofEnergy, CalmWaterEnergyNeverRisesBeyondTheIntegrationError) {
   EXPECT_LT(e.back(), e.front() - 10.0 * error);  // drag takes energy out
 }
 
-INSTANTIATE_TEST_SUITE_P(Calm, SixDofEnergy, ::testing::Values(0, 1));
+INSTANTIATE_TEST_SUITE_P(Calm, SixDofEnergy, ::testing::Values(0, 1, 2, 3));
 
 // The MJCF with every dissipative or lifting term switched off (drag,
 // hull lift, fins, rudder, roll damping, hinge damping, thrust): what
