@@ -99,7 +99,11 @@ DisturbanceObserverDesign design_disturbance_observer(const DisturbanceObserverC
     const Matrix2 phi = resonator_transition(c.wave_frequency, c.wave_damping, Ts);
     for (int ch = 0; ch < 2; ++ch) {
       d.Ad.block<2, 2>(2 + 2 * ch, 2 + 2 * ch) = phi;
-      d.H(ch, 2 + 2 * ch) = 1.0;  // the resonator's position
+      // the resonator's rate: a band-pass output with no gain at zero
+      // frequency, so a constant load is the bias's alone (with the
+      // position, of DC gain 1/wn^2 per unit drive, a constant load split
+      // between the two and decayed as a slow oscillation)
+      d.H(ch, 2 + 2 * ch + 1) = 1.0;
     }
   }
   d.Aa = Eigen::MatrixXd::Zero(n, n);

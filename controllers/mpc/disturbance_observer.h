@@ -13,9 +13,11 @@
 // and d is the output of a small linear model with state s, per channel:
 //
 //   constant: d = b,            b(k+1) = b(k) + noise          (1 state)
-//   wave:     d = b + p,        b as above, and (p, p') a damped
+//   wave:     d = b + p',       b as above, and (p, p') a damped
 //             resonator p'' + 2 zeta wn p' + wn^2 p = noise at the wave's
-//             encounter frequency wn, discretized exactly     (3 states)
+//             encounter frequency wn, discretized exactly     (3 states);
+//             its output is the rate p', a band-pass with no gain at zero
+//             frequency, so a constant load is the bias's alone
 //
 // The augmented state xa = [x; b_w, b_q; p_w, p_w', p_q, p_q'] (4 + 2 or
 // 4 + 6) is estimated by a steady-state Kalman filter of the linear part

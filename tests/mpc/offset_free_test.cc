@@ -88,9 +88,10 @@ TEST(DisturbanceObserver, DesignedErrorDynamicsAreStableAndPSolvesTheRiccatiEqua
   }
 }
 
-// The wave model's forecast is the damped resonator's free response:
-// p(t) = p0 exp(-zeta wn t) (cos wd t + zeta wn / wd sin wd t).
-TEST(DisturbanceObserver, WaveForecastFollowsTheDampedResonator) {
+// The wave model's forecast is the damped resonator's rate in free
+// response: from p(0) = p0 at rest,
+// p'(t) = -p0 wn^2 / wd exp(-zeta wn t) sin(wd t), plus the bias held.
+TEST(DisturbanceObserver, WaveForecastFollowsTheDampedResonatorRate) {
   DisturbanceObserverConfig c = observer_config(DisturbanceModel::kWave, paper_model());
   c.wave_frequency = 0.8;
   c.wave_damping = 0.2;
@@ -107,15 +108,47 @@ TEST(DisturbanceObserver, WaveForecastFollowsTheDampedResonator) {
   const double wn = 0.8, zeta = 0.2, wd = wn * std::sqrt(1 - zeta * zeta), Ts = 0.1;
   for (int i = 0; i < 80; ++i) {
     const double t = i * Ts;
-    const double p =
-        0.1 * std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t));
+    const double rate = -0.1 * wn * wn / wd * std::exp(-zeta * wn * t) * std::sin(wd * t);
     // Bd d = Ts [a_w; a_q; 0; 0]: the bias held, the resonator swinging
-    EXPECT_NEAR(inc(kHeaveVel, i), Ts * (0.02 + p), 1e-13) << "t = " << t;
+    EXPECT_NEAR(inc(kHeaveVel, i), Ts * (0.02 + rate), 1e-13) << "t = " << t;
     EXPECT_NEAR(inc(kPitchRate, i), Ts * -0.01, 1e-15);
     EXPECT_EQ(inc(kDepth, i), 0.0);
     EXPECT_EQ(inc(kPitch, i), 0.0);
   }
   EXPECT_THROW(obs.reset(Vector4::Zero(), Eigen::VectorXd::Zero(2)), std::invalid_argument);
+}
+
+// The wave model's output has no gain at zero frequency, so a constant
+// load is the bias's alone: after 60 s of a constant load on the linear
+// model the forecast is that load held, with no oscillation. (With the
+// resonator's position as the output, the load split between bias and
+// resonator and its estimate decayed through a mode of 36 s: after 60 s
+// the heave forecast was 3.5 % off at once and drifted further along the
+// horizon.)
+TEST(DisturbanceObserver, WaveModelForecastsAConstantLoadAsConstant) {
+  const DiveModel linear = paper_model().without_nonlinearity();
+  DisturbanceObserverConfig c = observer_config(DisturbanceModel::kWave, linear);
+  c.wave_frequency = 1.0;
+  DisturbanceObserver obs(c);
+  const Vector2 disturbance(0.03, -0.003);  // m/s^2, rad/s^2
+  const Vector2 u(0.05, -0.02);
+  Vector4 x(3.5, 0.0, 1.0, 0.0);
+  obs.reset(x);
+  for (int k = 0; k < 600; ++k) {
+    obs.update(linear.C * x);
+    obs.predict(u);
+    x = linear.A * x + linear.B * u + obs.design().Bd * disturbance;
+  }
+  obs.update(linear.C * x);
+  Eigen::Matrix<double, 4, Eigen::Dynamic> inc;
+  obs.forecast_increments(300, &inc);
+  const double Ts = linear.Ts;
+  for (int i = 0; i < 300; ++i) {
+    EXPECT_NEAR(inc(kHeaveVel, i), Ts * disturbance[0], 0.02 * Ts * std::abs(disturbance[0]))
+        << "t = " << i * Ts;
+    EXPECT_NEAR(inc(kPitchRate, i), Ts * disturbance[1], 0.02 * Ts * std::abs(disturbance[1]))
+        << "t = " << i * Ts;
+  }
 }
 
 // forecast_time cuts the forecast: zero from i Ts >= forecast_time on.
