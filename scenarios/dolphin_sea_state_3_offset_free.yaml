@@ -18,7 +18,10 @@ vehicle:
 controller:
   type: pc-nmol
   period: 0.1
-  horizon: 30
+  # 4.5 s: with the paper's 3 s the plan sees less than half a wave
+  # period ahead (sea state 3 at 45 deg, 5 seeds: 0.182 m against 0.203 m
+  # at 3 s, and 2 s loses depth)
+  horizon: 45
   control_horizon: 2
   output_weight: 1
   input_weight: 10
@@ -28,20 +31,26 @@ controller:
   # 1 deg inside the 5 deg bound (without it, 5.4 deg in calm water and
   # 5.9 deg in this sea)
   pitch_backoff_deg: 1
-  # the forecast wave load is beyond what the elevators can give back
-  # (README), so the predicted pitch often breaks its bound whatever the
-  # plan: a softer penalty on that keeps the plan tracking (with the
-  # default 1e4 the depth RMSE after 40 s is 0.52 m, with 100 0.27 m)
-  soft_penalty: 100
   disturbance:
     model: wave
-    # 0.838 rad/s (peak period 7.5 s) met 45 deg off a following sea at
-    # 1.832 m/s: 0.838 - 0.838^2 * 1.832 * cos(45 deg) / 9.81
-    frequency: 0.745
+    # near the heave load's spectral centroid in encounter: the load is
+    # the fluid's acceleration (omega^2 times the elevation), so it sits
+    # near 1.0 rad/s (this run's wave_heave_force after 20 s, seeds 1-5:
+    # 0.99-1.05), above the sea's 0.745 rad/s peak met 45 deg off a
+    # following sea at 1.832 m/s; 1.1 held depth best of 0.9-1.2 on the
+    # benchmark's sea state 3 at 45 deg
+    frequency: 1.1
     damping: 0.1
     state_noise: 0.001
-    bias_noise: 0.001
-    wave_noise: 0.02
+    # a bias that follows in seconds: the dive from the surface and the
+    # out-of-trim vehicles of the mismatch study load it with what the
+    # model does not know, and a slow one (0.001) then winds up into a
+    # depth swing of metres
+    bias_noise: 0.01
+    wave_noise: 0.3
+    # the pitch load, as an acceleration, is about 8 times smaller than
+    # the heave one
+    pitch_channel_scale: 0.125
     depth_noise: 0.01
     pitch_noise_deg: 0.1
 observer:

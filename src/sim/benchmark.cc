@@ -100,8 +100,12 @@ const std::vector<BenchmarkController>& builtin_benchmark_controllers() {
       // offset-free PC-NMOL as scenarios/dolphin_sea_state_3_offset_free.yaml sets it up
       {"pc-nmol-wave",
        {{"controller.type", "pc-nmol"},
+        {"controller.horizon", "45"},
         {"controller.disturbance.model", "wave"},
-        {"controller.soft_penalty", "100"}}},
+        {"controller.disturbance.frequency", "1.1"},
+        {"controller.disturbance.bias_noise", "0.01"},
+        {"controller.disturbance.wave_noise", "0.3"},
+        {"controller.disturbance.pitch_channel_scale", "0.125"}}},
   };
   return c;
 }
