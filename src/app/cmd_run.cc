@@ -1,5 +1,6 @@
 // auvdive run SCENARIO.yaml [--out DIR] [--set key=value]... [--render [--fps F]
 //             [--size WxH] [--camera C] [--frames]] [--quiet]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -73,6 +74,31 @@ int run_command(const RunArgs& a) {
         "constraint violations %d\n",
         m.max_abs_pitch * 180 / M_PI, m.max_abs_bow * 180 / M_PI, m.max_abs_stern * 180 / M_PI,
         m.constraint_violations);
+    // a 6-DOF plant's roll, heading and rudder, when its log has them
+    const auto logs = [&](const char* column) {
+      return std::find(m.plant_columns.begin(), m.plant_columns.end(), column) !=
+             m.plant_columns.end();
+    };
+    const auto deg = [](double rad) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2f deg", rad * 180 / M_PI);
+      return std::isfinite(rad) ? std::string(buf) : std::string("n/a");
+    };
+    char after[48];
+    std::snprintf(after, sizeof after, " after %.0f s ", s.metrics.steady_start);
+    std::string lateral;
+    if (logs("roll")) {
+      lateral += "max |roll| " + deg(m.max_abs_roll) + ", roll RMS" + after + deg(m.roll_rms);
+    }
+    if (logs("heading_error")) {
+      lateral +=
+          (lateral.empty() ? "" : ", ") + std::string("heading RMSE") + after + deg(m.heading_rmse);
+    }
+    if (logs("rudder")) {
+      lateral +=
+          (lateral.empty() ? "" : ", ") + std::string("max |rudder| ") + deg(m.max_abs_rudder);
+    }
+    if (!lateral.empty()) std::printf("  %s\n", lateral.c_str());
     std::printf("  wrote %s\n", opt.out_dir.c_str());
   }
   if (r.status == kInterruptedStatus) {

@@ -238,6 +238,11 @@ LoopResult run_closed_loop(const RunModel& model, const LoopHooks& hooks) {
   result.ok = loop.ok();
   result.status = loop.status();
   result.rows = loop.take_rows();
+  for (const char* c : loop.plant().log_columns()) {
+    if (static_cast<int>(result.plant_columns.size()) < Plant::kMaxPlantLogColumns) {
+      result.plant_columns.emplace_back(c);
+    }
+  }
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return result;
 }

@@ -115,6 +115,9 @@ struct LoopResult {
   bool ok = true;
   std::string status = "ok";  // "ok" or the reason the run stopped
   std::vector<LogRow> rows;
+  // The names of the rows' plant values (Plant::log_columns, at most
+  // Plant::kMaxPlantLogColumns), in order.
+  std::vector<std::string> plant_columns;
   double wall_time_s = 0;
 };
 

@@ -31,10 +31,86 @@ double stddev(const std::vector<double>& v) {
   return std::sqrt(ss / (v.size() - 1));
 }
 
+// The index of plant log column `name` among the run's, -1 if absent.
+int column_index(const std::vector<std::string>& columns, const char* name) {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+}
+
+// Row r's value of plant column c (NaN if the row has fewer plant values).
+double plant_value(const LogRow& r, int c) {
+  return c >= 0 && c < r.n_plant ? r.plant[c] : std::numeric_limits<double>::quiet_NaN();
+}
+
+// The whole run's and the settled window's standard deviation of plant
+// column `name` (NaN without the column or without rows in the window).
+void column_std(const Scenario& s, const std::vector<LogRow>& rows,
+                const std::vector<std::string>& columns, const char* name, double* all,
+                double* settled) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  *all = *settled = kNaN;
+  const int c = column_index(columns, name);
+  if (c < 0) return;
+  std::vector<double> v, vs;
+  for (const LogRow& r : rows) {
+    if (c >= r.n_plant) continue;
+    v.push_back(r.plant[c]);
+    if (r.t >= s.metrics.steady_start - 1e-9) vs.push_back(r.plant[c]);
+  }
+  if (!v.empty()) *all = stddev(v);
+  if (!vs.empty()) *settled = stddev(vs);
+}
+
+// The metrics of the plant's own log columns (Metrics' roll, heading,
+// rudder and wave-load fields), each only when its column is there.
+void plant_column_metrics(const Scenario& s, const std::vector<LogRow>& rows, Metrics* m) {
+  const std::vector<std::string>& cols = m->plant_columns;
+  column_std(s, rows, cols, "wave_surge_force", &m->wave_surge_force_std,
+             &m->wave_surge_force_std_settled);
+  column_std(s, rows, cols, "wave_sway_force", &m->wave_sway_force_std,
+             &m->wave_sway_force_std_settled);
+  column_std(s, rows, cols, "wave_roll_moment", &m->wave_roll_moment_std,
+             &m->wave_roll_moment_std_settled);
+  column_std(s, rows, cols, "wave_yaw_moment", &m->wave_yaw_moment_std,
+             &m->wave_yaw_moment_std_settled);
+  const int roll = column_index(cols, "roll");
+  const int heading = column_index(cols, "heading_error");
+  const int rudder = column_index(cols, "rudder");
+  double ss_roll = 0, ss_heading = 0;
+  int n_settled = 0;
+  if (roll >= 0) m->max_abs_roll = 0;
+  if (rudder >= 0) m->max_abs_rudder = m->max_abs_rudder_rate = m->rudder_travel = 0;
+  const double Ts = s.controller.period();
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const LogRow& r = rows[k];
+    const bool settled = r.t >= s.metrics.steady_start - 1e-9;
+    n_settled += settled;
+    if (roll >= 0) {
+      const double phi = plant_value(r, roll);
+      m->max_abs_roll = std::max(m->max_abs_roll, std::abs(phi));
+      if (settled) ss_roll += phi * phi;
+    }
+    if (heading >= 0 && settled) ss_heading += std::pow(plant_value(r, heading), 2);
+    if (rudder >= 0) {
+      const double delta = plant_value(r, rudder);
+      m->max_abs_rudder = std::max(m->max_abs_rudder, std::abs(delta));
+      if (k > 0) {
+        const double d = delta - plant_value(rows[k - 1], rudder);
+        m->rudder_travel += std::abs(d);
+        m->max_abs_rudder_rate = std::max(m->max_abs_rudder_rate, std::abs(d) / Ts);
+      }
+    }
+  }
+  if (roll >= 0) m->roll_rms = rms(ss_roll, n_settled);
+  if (heading >= 0) m->heading_rmse = rms(ss_heading, n_settled);
+}
+
 }  // namespace
 
-Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
+Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows,
+                        const std::vector<std::string>& plant_columns) {
   Metrics m;
+  m.plant_columns = plant_columns;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (rows.empty()) {
     m.settling_time = nan;
@@ -148,25 +224,18 @@ Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows) {
   m.wave_heave_force_std = stddev(Z);
   m.wave_pitch_moment_std = stddev(M);
   {
-    std::vector<double> Zs, Ms, X, Xs;
-    const bool surge = !rows.empty() && rows.front().n_plant > 0;
+    std::vector<double> Zs, Ms;
     for (const LogRow& r : rows) {
-      const bool settled = r.t >= s.metrics.steady_start - 1e-9;
-      if (settled) {
+      if (r.t >= s.metrics.steady_start - 1e-9) {
         Zs.push_back(r.wave[0]);
         Ms.push_back(r.wave[1]);
-      }
-      if (surge) {
-        X.push_back(r.plant[0]);
-        if (settled) Xs.push_back(r.plant[0]);
       }
     }
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     m.wave_heave_force_std_settled = Zs.empty() ? kNaN : stddev(Zs);
     m.wave_pitch_moment_std_settled = Ms.empty() ? kNaN : stddev(Ms);
-    m.wave_surge_force_std = X.empty() ? kNaN : stddev(X);
-    m.wave_surge_force_std_settled = Xs.empty() ? kNaN : stddev(Xs);
   }
+  plant_column_metrics(s, rows, &m);
   return m;
 }
 
@@ -209,6 +278,28 @@ const std::vector<MetricInfo>& metric_table() {
       {"stern_travel", "rad", true, true, "", "total stern elevator travel", &M::stern_travel},
       {"bow_rate_rms", "rad/s", true, true, "", "RMS bow elevator rate", &M::bow_rate_rms},
       {"stern_rate_rms", "rad/s", true, true, "", "RMS stern elevator rate", &M::stern_rate_rms},
+      {"max_abs_roll", "rad", true, true, "max_abs_roll_deg",
+       "largest abs(roll) (log column `roll`, SNAME starboard down +; 6-DOF plants only, absent "
+       "otherwise)",
+       &M::max_abs_roll, nullptr, "roll"},
+      {"roll_rms", "rad", true, true, "max_roll_rms_deg",
+       "RMS of roll over t >= `metrics.steady_start` (6-DOF plants only, absent otherwise)",
+       &M::roll_rms, nullptr, "roll"},
+      {"heading_rmse", "rad", true, true, "max_heading_rmse_deg",
+       "RMS of the heading error psi - psi_ref (log column `heading_error`, wrapped to (-pi, "
+       "pi]) over t >= `metrics.steady_start` (6-DOF plants only, absent otherwise)",
+       &M::heading_rmse, nullptr, "heading_error"},
+      {"max_abs_rudder", "rad", true, true, "max_abs_rudder_deg",
+       "largest abs(rudder angle), the angle applied (log column `rudder`; 6-DOF plants only, "
+       "absent otherwise)",
+       &M::max_abs_rudder, nullptr, "rudder"},
+      {"max_abs_rudder_rate", "rad/s", true, true, "max_abs_rudder_rate_deg_s",
+       "largest rudder rate, by differences over a control period (6-DOF plants only, absent "
+       "otherwise)",
+       &M::max_abs_rudder_rate, nullptr, "rudder"},
+      {"rudder_travel", "rad", true, true, "",
+       "total rudder travel (6-DOF plants only, absent otherwise)", &M::rudder_travel, nullptr,
+       "rudder"},
       {"constraint_violations", "", true, true, "max_constraint_violations",
        "control periods in which any constraint is broken: an elevator beyond its limit, a rate "
        "beyond the rate limit (angles and rates by more than 0.1 % of their limits: the MuJoCo "
@@ -253,6 +344,32 @@ const std::vector<MetricInfo>& metric_table() {
        "standard deviation of the wave surge force over t >= `metrics.steady_start` (MuJoCo "
        "plant only, null otherwise)",
        &M::wave_surge_force_std_settled},
+      {"wave_sway_force_std", "N", true, false, "",
+       "standard deviation of the wave sway force (log column `wave_sway_force`, body y, "
+       "starboard +; 6-DOF plants only, absent otherwise)",
+       &M::wave_sway_force_std, nullptr, "wave_sway_force"},
+      {"wave_sway_force_std_settled", "N", true, false, "",
+       "standard deviation of the wave sway force over t >= `metrics.steady_start` (6-DOF "
+       "plants only, absent otherwise)",
+       &M::wave_sway_force_std_settled, nullptr, "wave_sway_force"},
+      {"wave_roll_moment_std", "N m", true, false, "",
+       "standard deviation of the wave roll moment (log column `wave_roll_moment`; 6-DOF plants "
+       "only, absent "
+       "otherwise)",
+       &M::wave_roll_moment_std, nullptr, "wave_roll_moment"},
+      {"wave_roll_moment_std_settled", "N m", true, false, "",
+       "standard deviation of the wave roll moment over t >= `metrics.steady_start` (6-DOF "
+       "plants only, absent otherwise)",
+       &M::wave_roll_moment_std_settled, nullptr, "wave_roll_moment"},
+      {"wave_yaw_moment_std", "N m", true, false, "",
+       "standard deviation of the wave yaw moment (log column `wave_yaw_moment`; 6-DOF plants "
+       "only, absent "
+       "otherwise)",
+       &M::wave_yaw_moment_std, nullptr, "wave_yaw_moment"},
+      {"wave_yaw_moment_std_settled", "N m", true, false, "",
+       "standard deviation of the wave yaw moment over t >= `metrics.steady_start` (6-DOF "
+       "plants only, absent otherwise)",
+       &M::wave_yaw_moment_std_settled, nullptr, "wave_yaw_moment"},
       {"simulated_time", "s", true, true, "", "time of the last sample", &M::simulated_time},
       {"solve_time_us_median", "us", false, false, "",
        "median wall-clock time of the controller step", &M::solve_time_us_median},
@@ -263,6 +380,11 @@ const std::vector<MetricInfo>& metric_table() {
        &M::realtime_factor},
   };
   return table;
+}
+
+bool metric_present(const MetricInfo& info, const Metrics& m) {
+  return info.column == nullptr || std::find(m.plant_columns.begin(), m.plant_columns.end(),
+                                             info.column) != m.plant_columns.end();
 }
 
 double metric_value(const MetricInfo& info, const Metrics& m) {

@@ -4,6 +4,7 @@
 // criteria, and README.md's Metrics table (a test keeps README in step).
 #pragma once
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -51,19 +52,45 @@ struct Metrics {
   double wave_pitch_moment_std_settled = 0;
   double wave_surge_force_std = 0;
   double wave_surge_force_std_settled = 0;
+  // Roll, heading and rudder, from the plant log columns `roll`,
+  // `heading_error` and `rudder` of a 6-DOF plant (radians, SNAME), and the
+  // lateral wave loads from `wave_sway_force`, `wave_roll_moment` and
+  // `wave_yaw_moment`: NaN, and absent from summary.json (metric_present),
+  // when the run has no such column. The _rms and _rmse ones and the
+  // _settled ones are over t >= metrics.steady_start.
+  double max_abs_roll = std::numeric_limits<double>::quiet_NaN();
+  double roll_rms = std::numeric_limits<double>::quiet_NaN();
+  double heading_rmse = std::numeric_limits<double>::quiet_NaN();
+  double max_abs_rudder = std::numeric_limits<double>::quiet_NaN();
+  double max_abs_rudder_rate = std::numeric_limits<double>::quiet_NaN();
+  double rudder_travel = std::numeric_limits<double>::quiet_NaN();
+  double wave_sway_force_std = std::numeric_limits<double>::quiet_NaN();
+  double wave_sway_force_std_settled = std::numeric_limits<double>::quiet_NaN();
+  double wave_roll_moment_std = std::numeric_limits<double>::quiet_NaN();
+  double wave_roll_moment_std_settled = std::numeric_limits<double>::quiet_NaN();
+  double wave_yaw_moment_std = std::numeric_limits<double>::quiet_NaN();
+  double wave_yaw_moment_std_settled = std::numeric_limits<double>::quiet_NaN();
+  // The names of the run's plant log columns (LoopResult::plant_columns).
+  std::vector<std::string> plant_columns;
   double wall_time_s = 0;      // set by set_wall_time
   double realtime_factor = 0;  // simulated over wall time
 };
 
-Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows);
+// plant_columns names the rows' plant values (LoopResult::plant_columns);
+// the metrics of a plant column (MetricInfo::column) are computed only when
+// it is among them.
+Metrics compute_metrics(const Scenario& s, const std::vector<LogRow>& rows,
+                        const std::vector<std::string>& plant_columns = {});
 // Sets wall_time_s and realtime_factor.
 void set_wall_time(Metrics* m, double wall_time_s);
 
 // One metric: its summary.json key ("violations.fins" nests), SI unit (""
 // for a count), whether the same scenario and seed give the same value on
 // any machine (false: wall clock), whether it is a column of a sweep's
-// summary.csv, its sweep pass criterion ("" for none; _deg criteria take
-// degrees), what it is, and where it lives in Metrics.
+// summary.csv (a metric of a plant column: when a run of the sweep has it), its sweep pass
+// criterion ("" for none; _deg criteria take degrees), what it is, where it lives in Metrics, and
+// the plant log column it is computed from when the run must have that column for the metric to
+// exist (nullptr: every run has it).
 struct MetricInfo {
   const char* key;
   const char* unit;
@@ -73,8 +100,12 @@ struct MetricInfo {
   const char* definition;
   double Metrics::*real = nullptr;
   int Metrics::*count = nullptr;
+  const char* column = nullptr;
 };
 const std::vector<MetricInfo>& metric_table();
+// False when the metric needs a plant log column the run did not have: it
+// is then left out of summary.json and a sweep's records (not null, not 0).
+bool metric_present(const MetricInfo& info, const Metrics& m);
 double metric_value(const MetricInfo& info, const Metrics& m);
 // README.md's Metrics table, one row per metric.
 std::string metrics_markdown_table();

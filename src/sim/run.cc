@@ -84,6 +84,7 @@ nlohmann::json make_summary(const Scenario& s, const LoopResult& loop, const Met
   j["seed"] = s.seed;
   j["duration"] = s.duration;
   for (const MetricInfo& info : metric_table()) {
+    if (!metric_present(info, m)) continue;  // a plant column the run does not have
     at_path(j, info.key) = info.real ? number(m.*info.real) : json(m.*info.count);
   }
   if (s.observer.compare) {
@@ -282,7 +283,7 @@ RunOutcome execute_run(const Scenario& s, const RunOptions& opt) {
 
   out.ok = out.loop.ok;
   out.status = out.loop.status;
-  out.metrics = compute_metrics(s, out.loop.rows);
+  out.metrics = compute_metrics(s, out.loop.rows, out.loop.plant_columns);
   set_wall_time(&out.metrics, out.loop.wall_time_s);
   out.summary = make_summary(s, out.loop, out.metrics);
 

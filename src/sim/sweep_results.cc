@@ -19,16 +19,21 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-// The metric columns of summary.csv, in the metric table's order.
-const std::vector<std::string>& csv_metrics() {
-  static const std::vector<std::string> cols = [] {
-    std::vector<std::string> c;
-    for (const MetricInfo& m : metric_table()) {
-      if (m.csv) c.push_back(m.key);
-    }
-    return c;
-  }();
-  return cols;
+// The metric columns of summary.csv, in the metric table's order: those of
+// a plant log column (roll, heading, rudder) only when a record has them,
+// so a sweep without a 6-DOF plant keeps its columns.
+std::vector<std::string> csv_metrics(const std::vector<const ordered_json*>& recs) {
+  std::vector<std::string> c;
+  for (const MetricInfo& m : metric_table()) {
+    if (!m.csv) continue;
+    const bool any =
+        m.column == nullptr || std::any_of(recs.begin(), recs.end(), [&](const ordered_json* r) {
+          const auto mt = r->find("metrics");
+          return mt != r->end() && mt->is_object() && mt->contains(m.key);
+        });
+    if (any) c.push_back(m.key);
+  }
+  return c;
 }
 
 std::string csv_field(const std::string& s) {
@@ -110,9 +115,10 @@ void write_csv(const Sweep& sw, const std::vector<const ordered_json*>& recs,
                const std::string& path) {
   std::ostringstream out;
   const std::vector<std::string> params = parameter_columns(sw);
+  const std::vector<std::string> metric_columns = csv_metrics(recs);
   out << "index,draw,point,seed,controller,status,pass,failed";
   for (const auto& p : params) out << "," << csv_field(p);
-  for (const auto& m : csv_metrics()) out << "," << m;
+  for (const auto& m : metric_columns) out << "," << m;
   out << "\n";
   for (const ordered_json* r : recs) {
     std::string failed;
@@ -128,7 +134,7 @@ void write_csv(const Sweep& sw, const std::vector<const ordered_json*>& recs,
       out << "," << (values.contains(p) ? csv_value(values[p]) : std::string());
     }
     const ordered_json metrics = r->value("metrics", ordered_json::object());
-    for (const auto& m : csv_metrics()) {
+    for (const auto& m : metric_columns) {
       out << "," << (metrics.contains(m) ? csv_value(metrics[m]) : std::string());
     }
     out << "\n";

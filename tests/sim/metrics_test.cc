@@ -67,7 +67,7 @@ TEST(Metrics, WaveLoadStatisticsOverTheWholeRunAndTheSettledWindow) {
     r.plant[0] = 30 * a * sign;
     r.n_plant = 1;
   }
-  const Metrics m = compute_metrics(s, rows);
+  const Metrics m = compute_metrics(s, rows, {"wave_surge_force"});
   const double n_settled = 601, n_all = rows.size();  // t = 40.0 ... 100.0
   EXPECT_NEAR(m.wave_heave_force_std_settled, 100 * std::sqrt(n_settled / (n_settled - 1)), 0.01);
   EXPECT_NEAR(m.wave_pitch_moment_std_settled, 10 * std::sqrt(n_settled / (n_settled - 1)), 0.01);
@@ -76,8 +76,10 @@ TEST(Metrics, WaveLoadStatisticsOverTheWholeRunAndTheSettledWindow) {
   const double ms = (400 * 4.0 + 601 * 1.0) / n_all;
   EXPECT_NEAR(m.wave_heave_force_std, 100 * std::sqrt(ms), 0.5);
   EXPECT_NEAR(m.wave_surge_force_std, 30 * std::sqrt(ms), 0.2);
+  // by name, not by position: another first column is not the surge force
+  EXPECT_TRUE(std::isnan(compute_metrics(s, rows, {"roll"}).wave_surge_force_std));
   for (LogRow& r : rows) r.n_plant = 0;
-  EXPECT_TRUE(std::isnan(compute_metrics(s, rows).wave_surge_force_std));
+  EXPECT_TRUE(std::isnan(compute_metrics(s, rows, {"wave_surge_force"}).wave_surge_force_std));
 }
 
 TEST(Metrics, NeverSettledIsNaN) {
