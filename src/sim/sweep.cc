@@ -335,8 +335,32 @@ void find_inputs(const Scenario& base, Sweep* sw) {
   if (mujoco) add_model_inputs(base.plant.model, base.model_path(), 0, sw);
   for (const SweepParameter& p : sw->parameters) {
     if (p.key != "plant.model") continue;
-    for (const std::string& v : p.values) {
+    if (p.kind == SweepDistribution::kUniform || p.kind == SweepDistribution::kNormal) {
+      throw ScenarioError(sw->source +
+                          ": parameters.plant.model: expected an MJCF file or a "
+                          "{choice: [...]} or {grid: [...]} of MJCF files, got a " +
+                          (p.kind == SweepDistribution::kUniform ? "uniform" : "normal") +
+                          " distribution");
+    }
+    for (size_t i = 0; i < p.values.size(); ++i) {
+      const std::string& v = p.values[i];
       const Scenario s = parse_scenario(sw->base_yaml, sw->base_source, {{"plant.model", v}});
+      // every model of the list is checked here, also those no run draws
+      std::error_code ec;
+      if (!fs::is_regular_file(s.model_path(), ec)) {
+        std::string at = "parameters.plant.model";
+        if (p.kind == SweepDistribution::kChoice || p.kind == SweepDistribution::kGrid) {
+          at += std::string(p.kind == SweepDistribution::kChoice ? ".choice[" : ".grid[") +
+                std::to_string(i) + "]";
+        }
+        // a relative path is looked for as resolve_input_path does
+        const std::string looked = fs::path(s.plant.model).is_absolute()
+                                       ? ""
+                                       : " (looked for in " + s.source_dir +
+                                             ", the directory above it and the "
+                                             "working directory)";
+        throw ScenarioError(sw->source + ": " + at + ": " + v + ": no such MJCF file" + looked);
+      }
       add_model_inputs(s.plant.model, s.model_path(), 0, sw);
     }
   }
@@ -711,11 +735,37 @@ double sweep_metric(const nlohmann::ordered_json& metrics, const std::string& pa
   return node->is_number() ? node->get<double>() : NAN;
 }
 
+namespace {
+
+bool plant_column_metric(const std::string& key) {
+  for (const MetricInfo& m : metric_table()) {
+    if (key == m.key) return m.column != nullptr;
+  }
+  return false;
+}
+
+bool has_metric(const nlohmann::ordered_json& metrics, const std::string& path) {
+  const nlohmann::ordered_json* node = &metrics;
+  for (const std::string& part : split_key_path(path)) {
+    if (!node->is_object()) return false;
+    const auto it = node->find(part);
+    if (it == node->end()) return false;
+    node = &*it;
+  }
+  return true;
+}
+
+}  // namespace
+
 PassVerdict judge_run(const SweepPass& pass, const std::string& status,
                       const nlohmann::ordered_json& metrics) {
   PassVerdict v;
   if (pass.require_status_ok && status != "ok") v.failed.push_back("require_status_ok");
   for (const PassLimit& l : pass.limits) {
+    // a metric of a plant column the run's plant does not log (roll of the
+    // vertical-plane model) is absent, and its criterion holds: that plant
+    // has no such motion; present but null fails like any other
+    if (plant_column_metric(l.metric) && !has_metric(metrics, l.metric)) continue;
     const double value = sweep_metric(metrics, l.metric);
     if (!(std::isfinite(value) && value <= l.limit)) v.failed.push_back(l.criterion);
   }

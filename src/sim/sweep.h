@@ -20,6 +20,9 @@
 //     max_constraint_violations: 0
 //     max_abs_pitch_deg: 10
 //
+// A text key is drawn by choice or grid too: plant.model: {choice: [a.xml,
+// b.xml]} (every file of the list must exist when the sweep is read).
+//
 // Run numbering. The grid points are the Cartesian product of the grid
 // parameters (the first one varies slowest); run `index` is draw
 // index / G at grid point index % G, so there are runs x G runs and every
@@ -66,7 +69,9 @@ struct SweepParameter {
 };
 
 // A bound on one summary metric: the run fails if metric > limit (or the
-// metric is missing or NaN).
+// metric is missing or NaN), except that a metric of a plant log column
+// (MetricInfo::column: roll, heading, rudder) missing from a run whose plant
+// does not log that column is no failure.
 struct PassLimit {
   std::string criterion;  // as in the file, e.g. max_abs_pitch_deg
   std::string metric;     // summary.json key, e.g. max_abs_pitch or violations.depth
