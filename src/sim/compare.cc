@@ -30,9 +30,23 @@ struct RunData {
 
 // The summary keys compare reads, and what each must hold when present.
 constexpr const char* kTextKeys[] = {"controller", "observer", "status"};
-constexpr const char* kNumberKeys[] = {"depth_iae",     "settling_time", "depth_overshoot",
-                                       "max_abs_pitch", "bow_travel",    "stern_travel",
-                                       "bow_rate_rms",  "stern_rate_rms"};
+constexpr const char* kNumberKeys[] = {
+    "depth_iae",    "settling_time",  "depth_overshoot", "max_abs_pitch", "bow_travel",
+    "stern_travel", "bow_rate_rms",   "stern_rate_rms",  "max_abs_roll",  "roll_rms",
+    "heading_rmse", "max_abs_rudder", "rudder_travel"};
+
+// The columns of a 6-DOF plant's metrics: in the table only when a run's
+// summary has the key (runs of the vertical-plane plants do not).
+struct LateralColumn {
+  const char* key;
+  const char* header;
+  const char* format;
+};
+constexpr LateralColumn kLateralColumns[] = {{"max_abs_roll", "max abs roll [deg]", "%.2f"},
+                                             {"roll_rms", "roll RMS settled [deg]", "%.2f"},
+                                             {"heading_rmse", "heading RMSE settled [deg]", "%.2f"},
+                                             {"max_abs_rudder", "max abs rudder [deg]", "%.2f"},
+                                             {"rudder_travel", "rudder travel [deg]", "%.1f"}};
 
 // Throws std::runtime_error naming the file and key unless the summary is
 // an object whose keys above have the right type (or are absent or null).
@@ -150,13 +164,25 @@ CompareResult compare_runs(const std::vector<std::string>& run_dirs, const std::
   f5.panels = {bow, stern};
   write_figure(f5, out_dir + "/fig5_elevators.png");
 
-  // the metrics table
+  // the metrics table, with the 6-DOF metrics some run has
+  std::vector<LateralColumn> lateral;
+  for (const LateralColumn& c : kLateralColumns) {
+    for (const RunData& r : runs) {
+      if (r.summary.contains(c.key)) {
+        lateral.push_back(c);
+        break;
+      }
+    }
+  }
   std::ostringstream md;
   md << "| run | status | depth IAE [m s] | settling time [s] | overshoot [m] | max abs pitch "
         "[deg] "
-        "| bow travel [deg] | stern travel [deg] | bow rate RMS [deg/s] | stern rate RMS [deg/s] "
-        "| solve median [us] | solve p99 [us] |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "| bow travel [deg] | stern travel [deg] | bow rate RMS [deg/s] | stern rate RMS [deg/s] ";
+  for (const LateralColumn& c : lateral) md << "| " << c.header << " ";
+  md << "| solve median [us] | solve p99 [us] |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|";
+  for (size_t i = 0; i < lateral.size(); ++i) md << "---|";
+  md << "---|---|\n";
   for (const RunData& r : runs) {
     const auto& j = r.summary;
     md << "| " << r.label << " | " << j.value("status", std::string("?")) << " | "
@@ -166,8 +192,9 @@ CompareResult compare_runs(const std::vector<std::string>& run_dirs, const std::
        << cell(j, "bow_travel", kRadToDeg, "%.1f") << " | "
        << cell(j, "stern_travel", kRadToDeg, "%.1f") << " | "
        << cell(j, "bow_rate_rms", kRadToDeg, "%.3f") << " | "
-       << cell(j, "stern_rate_rms", kRadToDeg, "%.3f") << " | "
-       << number(quantile(r.solve_us, 0.5), "%.1f") << " | "
+       << cell(j, "stern_rate_rms", kRadToDeg, "%.3f") << " | ";
+    for (const LateralColumn& c : lateral) md << cell(j, c.key, kRadToDeg, c.format) << " | ";
+    md << number(quantile(r.solve_us, 0.5), "%.1f") << " | "
        << number(quantile(r.solve_us, 0.99), "%.1f") << " |\n";
   }
   result.table = md.str();
