@@ -69,6 +69,9 @@ Hud::Hud(HudLabels labels, HudSeries series)
   if (!series_.wave.empty() && series_.wave.size() != n) {
     throw std::invalid_argument("HUD: the wave series differs in length");
   }
+  if (!series_.roll.empty() && series_.roll.size() != n) {
+    throw std::invalid_argument("HUD: the roll series differs in length");
+  }
 
   // two panels with axes fixed over the run
   style_panel(depth_fig_.get(), "depth [m] against t [s]", "depth", "reference");
@@ -83,11 +86,20 @@ Hud::Hud(HudLabels labels, HudSeries series)
               &depth_fig_->range[1][1]);
   fixed_range(series_.pitch, series_.pitch_ref, kRadToDeg, 2.0, &pitch_fig_->range[1][0],
               &pitch_fig_->range[1][1]);
+  if (!series_.roll.empty()) {
+    // roll has no reference: zero (upright) is drawn dashed instead
+    roll_fig_ = std::make_unique<mjvFigure>();
+    style_panel(roll_fig_.get(), "roll [deg] against t [s]", "roll", "upright");
+    roll_fig_->range[0][0] = t0;
+    roll_fig_->range[0][1] = t1;
+    fixed_range(series_.roll, std::vector<double>(n, 0.0), kRadToDeg, 2.0, &roll_fig_->range[1][0],
+                &roll_fig_->range[1][1]);
+  }
 }
 
 Hud::~Hud() = default;
 
-void Hud::fill_panel(mjvFigure* fig, const std::vector<double>& a, const std::vector<double>& b,
+void Hud::fill_panel(mjvFigure* fig, const std::vector<double>& a, const std::vector<double>* b,
                      double scale, int k) {
   // frames 0..k, decimated to at most mjMAXLINEPNT points
   const int n = std::min(k + 1, series_.frames());
@@ -98,7 +110,7 @@ void Hud::fill_panel(mjvFigure* fig, const std::vector<double>& a, const std::ve
     fig->linedata[0][2 * p] = static_cast<float>(series_.t[j]);
     fig->linedata[0][2 * p + 1] = static_cast<float>(a[j] * scale);
     fig->linedata[1][2 * p] = static_cast<float>(series_.t[j]);
-    fig->linedata[1][2 * p + 1] = static_cast<float>(b[j] * scale);
+    fig->linedata[1][2 * p + 1] = static_cast<float>(b ? (*b)[j] * scale : 0.0);
   }
   fig->linepnt[0] = p;
   fig->linepnt[1] = p;
@@ -111,14 +123,16 @@ void Hud::draw(int k, mjrRect viewport, const mjrContext* con) {
 
   // top left: the state
   char names[256], values[512];
-  const bool wave = !s.wave.empty();
-  std::snprintf(names, sizeof(names), "time\ndepth\npitch\nbow\nstern%s", wave ? "\nwave" : "");
-  char wave_text[64] = "";
+  const bool wave = !s.wave.empty(), roll = !s.roll.empty();
+  std::snprintf(names, sizeof(names), "time\ndepth\npitch%s\nbow\nstern%s", roll ? "\nroll" : "",
+                wave ? "\nwave" : "");
+  char wave_text[64] = "", roll_text[48] = "";
   if (wave) std::snprintf(wave_text, sizeof(wave_text), "\n%+.2f m above the hull", s.wave[k]);
+  if (roll) std::snprintf(roll_text, sizeof(roll_text), "\n%+.1f deg", s.roll[k] * kRadToDeg);
   std::snprintf(values, sizeof(values),
-                "%.2f s\n%.2f m  (ref %.2f)\n%+.1f deg  (ref %+.1f)\n%+.1f deg\n%+.1f deg%s",
+                "%.2f s\n%.2f m  (ref %.2f)\n%+.1f deg  (ref %+.1f)%s\n%+.1f deg\n%+.1f deg%s",
                 s.t[k], s.depth[k], s.depth_ref[k], s.pitch[k] * kRadToDeg,
-                s.pitch_ref[k] * kRadToDeg, s.bow[k] * kRadToDeg, s.stern[k] * kRadToDeg,
+                s.pitch_ref[k] * kRadToDeg, roll_text, s.bow[k] * kRadToDeg, s.stern[k] * kRadToDeg,
                 wave_text);
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, names, values, con);
 
@@ -132,26 +146,31 @@ void Hud::draw(int k, mjrRect viewport, const mjrContext* con) {
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, run_names, run_values, con);
 
   // bottom right: the panels, stacked
-  fill_panel(depth_fig_.get(), s.depth, s.depth_ref, 1.0, k);
-  fill_panel(pitch_fig_.get(), s.pitch, s.pitch_ref, kRadToDeg, k);
+  fill_panel(depth_fig_.get(), s.depth, &s.depth_ref, 1.0, k);
+  fill_panel(pitch_fig_.get(), s.pitch, &s.pitch_ref, kRadToDeg, k);
   const int w = std::max(120, viewport.width * 28 / 100);
   const int h = std::max(60, viewport.height * 21 / 100);
   const mjrRect pitch_rect{viewport.left + viewport.width - w, viewport.bottom, w, h};
   const mjrRect depth_rect{pitch_rect.left, pitch_rect.bottom + h, w, h};
   mjr_figure(depth_rect, depth_fig_.get(), con);
   mjr_figure(pitch_rect, pitch_fig_.get(), con);
+  if (roll_fig_) {
+    fill_panel(roll_fig_.get(), s.roll, nullptr, kRadToDeg, k);
+    mjr_figure(mjrRect{depth_rect.left, depth_rect.bottom + h, w, h}, roll_fig_.get(), con);
+  }
 }
 
 std::string Hud::caption(int k) const {
   if (series_.frames() == 0) return "";
   k = std::clamp(k, 0, series_.frames() - 1);
   const HudSeries& s = series_;
-  char wave[48] = "";
+  char wave[48] = "", roll[48] = "";
   if (!s.wave.empty()) std::snprintf(wave, sizeof(wave), "wave %+.2f m  ", s.wave[k]);
+  if (!s.roll.empty()) std::snprintf(roll, sizeof(roll), "  roll %+.1f deg", s.roll[k] * kRadToDeg);
   char buf[256];
   std::snprintf(buf, sizeof(buf),
-                "t %.1f s  depth %.2f m  pitch %+.1f deg\n%sbow %+.1f  stern %+.1f deg", s.t[k],
-                s.depth[k], s.pitch[k] * kRadToDeg, wave, s.bow[k] * kRadToDeg,
+                "t %.1f s  depth %.2f m  pitch %+.1f deg%s\n%sbow %+.1f  stern %+.1f deg", s.t[k],
+                s.depth[k], s.pitch[k] * kRadToDeg, roll, wave, s.bow[k] * kRadToDeg,
                 s.stern[k] * kRadToDeg);
   return buf;
 }

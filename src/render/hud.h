@@ -1,6 +1,8 @@
 // The head-up display drawn over each frame: time, depth, pitch, elevator
 // angles, the controller, observer and sea state, and two live panels of
-// depth and pitch against their references (MuJoCo's mjvFigure).
+// depth and pitch against their references (MuJoCo's mjvFigure); with a
+// roll series (a 6-DOF run) also the roll, in the text and a third panel
+// above the other two. Without one the HUD is drawn as before.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -21,16 +23,18 @@ struct HudLabels {
 
 // The series of a rendered run, one entry per frame (SNAME, radians);
 // wave: the drawn sea's elevation above the hull's centre [m, up +]
-// (empty: not shown).
+// (empty: not shown); roll: SNAME, starboard down + [rad] (empty: not
+// shown).
 struct HudSeries {
   std::vector<double> t, depth, pitch, bow, stern, depth_ref, pitch_ref, wave;
+  std::vector<double> roll;
   int frames() const { return static_cast<int>(t.size()); }
 };
 
 class Hud {
  public:
   // Throws std::invalid_argument when the series' vectors differ in length
-  // (wave may also be empty).
+  // (wave and roll may also be empty).
   Hud(HudLabels labels, HudSeries series);
   ~Hud();
 
@@ -46,13 +50,15 @@ class Hud {
 
  private:
   // Fills one panel with series a (solid) and its reference b (dashed
-  // colour) up to frame k, at most mjMAXLINEPNT points each.
-  void fill_panel(mjvFigure* fig, const std::vector<double>& a, const std::vector<double>& b,
+  // colour; none when b is null) up to frame k, at most mjMAXLINEPNT
+  // points each.
+  void fill_panel(mjvFigure* fig, const std::vector<double>& a, const std::vector<double>* b,
                   double scale, int k);
 
   HudLabels labels_;
   HudSeries series_;
   std::unique_ptr<mjvFigure> depth_fig_, pitch_fig_;
+  std::unique_ptr<mjvFigure> roll_fig_;  // null without a roll series
 };
 
 }  // namespace auvdive::render

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
 
 #include "controllers/dive_model/units.h"
@@ -15,6 +17,7 @@
 #include "src/render/png_writer.h"
 #include "src/render/render_run.h"
 #include "src/render/video_encoder.h"
+#include "src/sim/csv_table.h"
 #include "src/sim/progress.h"
 
 namespace auvdive::render {
@@ -191,9 +194,64 @@ std::unique_ptr<VideoEncoder> open_video(const RenderOptions& opt, const std::st
 
 }  // namespace
 
+LoggedRoll read_logged_roll(const std::string& log_csv) {
+  LoggedRoll out;
+  std::error_code ec;
+  if (!fs::is_regular_file(log_csv, ec)) return out;
+  // the header alone decides: a log without roll is not read further (an
+  // older or damaged log does not stop a render that does not need it)
+  {
+    std::ifstream in(log_csv);
+    std::string header;
+    std::getline(in, header);
+    std::stringstream names(header);
+    bool has_roll = false;
+    for (std::string name; std::getline(names, name, ',');) has_roll = has_roll || name == "roll";
+    if (!has_roll) return out;
+  }
+  CsvTable log;
+  try {
+    log = read_csv(log_csv);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(e.what());
+  }
+  if (!log.has("roll")) return out;
+  if (!log.has("t")) throw std::invalid_argument(log_csv + ": a roll column but no t column");
+  for (const char* c : {"t", "roll"}) {
+    const std::vector<double>& v = log.at(c);
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (!std::isfinite(v[i])) {
+        throw std::invalid_argument(log_csv + ": row " + std::to_string(i + 2) + ": " + c +
+                                    ": not a number");
+      }
+    }
+  }
+  out.t = log.at("t");
+  out.roll = log.at("roll");
+  return out;
+}
+
+std::vector<double> roll_at(const LoggedRoll& roll, const std::vector<double>& times) {
+  std::vector<double> out;
+  if (roll.empty()) return out;
+  out.reserve(times.size());
+  const int n = static_cast<int>(roll.t.size());
+  int i = 0;
+  for (double tk : times) {
+    // bracketing samples i, j with t[i] <= tk < t[j] (times ascending)
+    while (i + 1 < n && roll.t[i + 1] <= tk) ++i;
+    const int j = std::min(i + 1, n - 1);
+    double a = 0.0;
+    if (j != i && tk > roll.t[i]) a = (tk - roll.t[i]) / (roll.t[j] - roll.t[i]);
+    out.push_back(lerp(roll.roll, i, j, std::clamp(a, 0.0, 1.0)));
+  }
+  return out;
+}
+
 RenderReport render_trajectory(const Scenario& s, const Trajectory& tr,
                                std::shared_ptr<const ocean::WaveField> waves,
-                               const std::string& out_dir, const RenderOptions& opt) {
+                               const std::string& out_dir, const RenderOptions& opt,
+                               const LoggedRoll& roll) {
   const auto start = Clock::now();
 
   // options over the scenario's render settings
@@ -219,6 +277,7 @@ RenderReport render_trajectory(const Scenario& s, const Trajectory& tr,
   {
     RenderModel probe_model(model_path, SeaPatchSpec{60, 35, 2, 2, 1.0}, 16, 16);
     schedule = schedule_frames(tr, probe_model.model(), rep.fps, s.duration);
+    schedule.hud.roll = roll_at(roll, schedule.t);
     double z_min = 0.0, ref_max = 0.0;
     const int hull = probe_model.parts().hull_body;
     for (int k = 0; k < schedule.frames(); ++k) {

@@ -19,6 +19,7 @@ int render_run_directory(const std::string& run_dir, const RenderOptions& opt) {
   // the inputs: a bad or missing file is bad input (2)
   Scenario s;
   Trajectory tr;
+  LoggedRoll roll;  // a 6-DOF run's roll, for the HUD
   std::shared_ptr<const ocean::WaveField> waves;
   try {
     if (!fs::is_directory(dir)) throw std::invalid_argument(run_dir + ": not a run directory");
@@ -33,6 +34,7 @@ int render_run_directory(const std::string& run_dir, const RenderOptions& opt) {
     }
     s = load_scenario(scenario_path);
     tr = read_trajectory(trajectory_path);
+    roll = read_logged_roll((dir / "log.csv").string());
     waves = make_wave_field(s);  // the same seed gives the same sea
   } catch (const std::exception& e) {
     std::fprintf(stderr, "auvdive render: %s\n", e.what());
@@ -42,7 +44,7 @@ int render_run_directory(const std::string& run_dir, const RenderOptions& opt) {
   // the render: options or a model that does not match are bad input too
   RenderReport rep;
   try {
-    rep = render_trajectory(s, tr, waves, run_dir, opt);
+    rep = render_trajectory(s, tr, waves, run_dir, opt, roll);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "auvdive render: %s\n", e.what());
     return 2;

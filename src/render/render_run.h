@@ -97,21 +97,37 @@ HudLabels hud_labels(const Scenario& s);
 std::shared_ptr<const ocean::WaveField> felt_sea(std::shared_ptr<const ocean::WaveField> waves,
                                                  double scale);
 
+// The roll a run logged (log.csv's `roll` column against its `t`; SNAME,
+// rad), which the trajectory does not carry; empty without a roll column.
+struct LoggedRoll {
+  std::vector<double> t, roll;
+  bool empty() const { return t.empty(); }
+};
+// Reads it from a run's log.csv: empty when the file is missing or has no
+// roll column. Throws std::invalid_argument naming the file when it cannot
+// be read as a table or its t or roll column holds a non-number.
+LoggedRoll read_logged_roll(const std::string& log_csv);
+// The roll at each of the times by linear interpolation between the logged
+// samples (held at the ends); empty when `roll` is.
+std::vector<double> roll_at(const LoggedRoll& roll, const std::vector<double>& times);
+
 // Renders `tr` of scenario `s` with the sea `waves` (unscaled: the
 // scenario's load scale is applied here) into out_dir (video.mp4,
-// contact_sheet.png, frames/ when asked). Throws std::invalid_argument for bad options or input
+// contact_sheet.png, frames/ when asked); the HUD shows `roll` when it is
+// not empty. Throws std::invalid_argument for bad options or input
 // and std::runtime_error when rendering or writing fails. A missing
 // ffmpeg (or one without libx264) is not an error: the report says why
 // there is no video.
 RenderReport render_trajectory(const Scenario& s, const Trajectory& tr,
                                std::shared_ptr<const ocean::WaveField> waves,
-                               const std::string& out_dir, const RenderOptions& opt);
+                               const std::string& out_dir, const RenderOptions& opt,
+                               const LoggedRoll& roll = {});
 
 // Re-renders a run directory from its scenario.yaml and trajectory.csv,
 // with the sea rebuilt from the scenario (the same seed gives the same
-// sea). Prints the outcome (and any error) and returns the exit status:
-// 0 rendered (also when ffmpeg is missing: the contact sheet is written
-// and a message says why there is no video), 2 bad input (no scenario.yaml or
+// sea) and the roll of its log.csv when the log has a roll column. Prints the outcome (and any
+// error) and returns the exit status: 0 rendered (also when ffmpeg is missing: the contact sheet is
+// written and a message says why there is no video), 2 bad input (no scenario.yaml or
 // trajectory.csv, a bad file, bad options, a model that does not match),
 // 1 rendering or encoding failed.
 int render_run_directory(const std::string& run_dir, const RenderOptions& opt);

@@ -389,3 +389,129 @@ TEST(PngWriter, RoundTrip) {
 
 }  // namespace
 }  // namespace auvdive::render
+
+namespace auvdive::render {
+namespace {
+
+// Writes dir/log.csv with t every 0.1 s to `duration` and, when with_roll,
+// a roll column roll(t) among the others.
+void write_log(const fs::path& dir, double duration, bool with_roll,
+               const std::function<double(double)>& roll) {
+  std::ofstream out(dir / "log.csv");
+  out << "t,depth,qp_status" << (with_roll ? ",roll" : "") << ",yaw\n";
+  for (int i = 0; i * 0.1 <= duration + 1e-9; ++i) {
+    const double t = i * 0.1;
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%.10g,3.5,optimal", t);
+    out << buf;
+    if (with_roll) {
+      std::snprintf(buf, sizeof buf, ",%.17g", roll(t));
+      out << buf;
+    }
+    out << ",0.1\n";
+  }
+}
+
+HudSeries two_frames() {
+  HudSeries s;
+  s.t = {0.0, 1.0};
+  s.depth = {3.5, 3.6};
+  s.pitch = {0.0, 0.02};
+  s.bow = {0.0, 0.1};
+  s.stern = {0.0, -0.1};
+  s.depth_ref = {3.5, 3.5};
+  s.pitch_ref = {0.0, 0.0};
+  return s;
+}
+
+// The caption of a run without roll is as before; with a roll series it
+// adds the roll in degrees (0.1 rad = 5.7 deg) after the pitch.
+TEST(HudRoll, TheCaptionShowsRollOnlyWithARollSeries) {
+  const Hud plain({}, two_frames());
+  EXPECT_EQ(plain.caption(1), "t 1.0 s  depth 3.60 m  pitch +1.1 deg\nbow +5.7  stern -5.7 deg");
+  HudSeries s = two_frames();
+  s.roll = {0.0, -0.1};
+  const Hud rolled({}, s);
+  EXPECT_EQ(rolled.caption(1),
+            "t 1.0 s  depth 3.60 m  pitch +1.1 deg  roll -5.7 deg\nbow +5.7  stern -5.7 deg");
+  s.roll = {0.0};
+  EXPECT_THROW(Hud({}, s), std::invalid_argument);
+}
+
+// roll = 0.02 t is linear, so interpolation between the 0.1 s samples is
+// exact at any time; outside the log the end values hold.
+TEST(RollFromLog, ReadAndSampledAtTheFrameTimes) {
+  const fs::path dir = fs::temp_directory_path() / "auvdive_render_tests" / "roll_log";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_log(dir, 10.0, true, [](double t) { return 0.02 * t; });
+  const LoggedRoll roll = read_logged_roll((dir / "log.csv").string());
+  ASSERT_EQ(roll.t.size(), 101u);
+  const std::vector<double> at = roll_at(roll, {-1.0, 0.0, 0.05, 3.333, 9.99, 10.0, 12.0});
+  const std::vector<double> expect = {0.0, 0.0, 0.001, 0.06666, 0.1998, 0.2, 0.2};
+  ASSERT_EQ(at.size(), expect.size());
+  for (size_t i = 0; i < at.size(); ++i) EXPECT_NEAR(at[i], expect[i], 1e-12) << i;
+
+  // no roll column, or no log: nothing, even when the rest is damaged
+  write_log(dir, 1.0, false, nullptr);
+  std::ofstream(dir / "log.csv", std::ios::app) << "1.1,3.5\n";  // a ragged row
+  EXPECT_TRUE(read_logged_roll((dir / "log.csv").string()).empty());
+  EXPECT_TRUE(read_logged_roll((dir / "none.csv").string()).empty());
+  EXPECT_TRUE(roll_at(LoggedRoll{}, {0.0, 1.0}).empty());
+
+  // a roll that is not a number is bad input naming the file and row
+  std::ofstream(dir / "log.csv") << "t,roll\n0,0.1\n0.1,abc\n";
+  try {
+    read_logged_roll((dir / "log.csv").string());
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), testing::HasSubstr("log.csv: row 3: roll: not a number"));
+  }
+}
+
+RgbImage frame_png(const fs::path& dir, int k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05d.png", k);
+  return read_png((dir / "frames" / name).string());
+}
+
+// The same run rendered without log.csv, with a log without roll, and with
+// a log whose roll is 4 deg sin(t): the first two give the same frames
+// byte for byte, the third adds the roll to the HUD (its text and panel),
+// so its frames differ; and not in the band between the text box (the
+// left 46 % at this size) and the panels (the right 28 %), where the
+// vehicle and the sea are.
+TEST(RenderRun, TheHudShowsRollOnlyWhenTheLogHasARollColumn) {
+  RenderOptions opt = quiet_options();
+  opt.make_video = false;
+  opt.contact_sheet = false;
+  opt.png_frames = 1;
+  opt.width = 480;
+  opt.height = 270;
+  const fs::path none = make_run_dir("roll_none", 1.0, 5);
+  const fs::path plain = make_run_dir("roll_plain", 1.0, 5);
+  const fs::path rolled = make_run_dir("roll_rolled", 1.0, 5);
+  write_log(plain, 1.0, false, nullptr);
+  write_log(rolled, 1.0, true, [](double t) { return 4.0 * M_PI / 180 * std::sin(t); });
+  for (const fs::path& d : {none, plain, rolled}) {
+    ASSERT_EQ(render_run_directory(d.string(), opt), 0) << d;
+  }
+  for (int k : {0, 4}) {
+    const RgbImage a = frame_png(none, k), b = frame_png(plain, k), c = frame_png(rolled, k);
+    EXPECT_EQ(a.rgb, b.rgb) << "frame " << k;
+    ASSERT_EQ(a.rgb.size(), c.rgb.size());
+    EXPECT_NE(a.rgb, c.rgb) << "frame " << k;
+    int middle = 0;
+    for (int y = 0; y < a.height; ++y) {
+      for (int x = a.width / 2; x < a.width * 70 / 100; ++x) {
+        const size_t i = 3 * (static_cast<size_t>(y) * a.width + x);
+        middle +=
+            a.rgb[i] != c.rgb[i] || a.rgb[i + 1] != c.rgb[i + 1] || a.rgb[i + 2] != c.rgb[i + 2];
+      }
+    }
+    EXPECT_EQ(middle, 0) << "frame " << k;
+  }
+}
+
+}  // namespace
+}  // namespace auvdive::render
