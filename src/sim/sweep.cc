@@ -354,11 +354,13 @@ void find_inputs(const Scenario& base, Sweep* sw) {
                 std::to_string(i) + "]";
         }
         // a relative path is looked for as resolve_input_path does
-        const std::string looked = fs::path(s.plant.model).is_absolute()
-                                       ? ""
-                                       : " (looked for in " + s.source_dir +
-                                             ", the directory above it and the "
-                                             "working directory)";
+        std::string looked;
+        if (!fs::path(s.plant.model).is_absolute()) {
+          looked = s.source_dir.empty() ? " (looked for in the working directory)"
+                                        : " (looked for in " + s.source_dir +
+                                              ", the directory above it and the working "
+                                              "directory)";
+        }
         throw ScenarioError(sw->source + ": " + at + ": " + v + ": no such MJCF file" + looked);
       }
       add_model_inputs(s.plant.model, s.model_path(), 0, sw);

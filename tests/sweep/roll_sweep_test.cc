@@ -136,6 +136,15 @@ TEST(RollSweep, ABadModelListNamesTheEntry) {
                       "{grid: [...]} of MJCF files, got a uniform distribution"),
             std::string::npos);
   EXPECT_EQ(error_of(head + "{choice: [dolphin_mk2.xml]}\n"), "");
+  // a sweep file named without a directory: relative to the working one
+  try {
+    parse_sweep(head + "{choice: [nope.xml]}\n", "s.yaml");
+    ADD_FAILURE() << "no throw";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(),
+                 "s.yaml: parameters.plant.model.choice[0]: nope.xml: no such MJCF file (looked "
+                 "for in the working directory)");
+  }
 }
 
 // summary.csv has the roll columns only when a record has them: a sweep of
