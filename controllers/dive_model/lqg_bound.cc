@@ -141,6 +141,213 @@ LqgSolution solve_lqg(const LqgProblem& p) {
   return s;
 }
 
+RateLqgSolution solve_rate_lqg(const LqgProblem& p, const Eigen::VectorXd& mu,
+                               const Eigen::VectorXd& lambda) {
+  const Eigen::Index n = p.A.rows(), m = p.B.cols(), r = p.C.rows();
+  check_size(p.A.cols() == n && p.B.rows() == n, "A and B");
+  check_size(p.G.rows() == n && p.W.rows() == p.G.cols() && p.W.cols() == p.G.cols(), "G and W");
+  check_size(p.C.cols() == n && p.V.rows() == r && p.V.cols() == r, "C and V");
+  check_size(p.Cz.size() == n, "Cz");
+  check_size(mu.size() == m && lambda.size() == m, "one multiplier of each kind per input");
+  check_size((mu.array() >= 0).all() && (lambda.array() > 0).all(),
+             "deflection multipliers must be >= 0, rate multipliers > 0");
+
+  // the control equation of [x; u(k-1)], input du
+  const Eigen::Index na = n + m;
+  MatrixXd Aa = MatrixXd::Zero(na, na);
+  Aa.topLeftCorner(n, n) = p.A;
+  Aa.topRightCorner(n, m) = p.B;
+  Aa.bottomRightCorner(m, m).setIdentity();
+  MatrixXd Ba(na, m);
+  Ba << p.B, MatrixXd::Identity(m, m);
+  MatrixXd Qa = MatrixXd::Zero(na, na);
+  Qa.topLeftCorner(n, n) = p.Cz.transpose() * p.Cz;
+  Qa.bottomRightCorner(m, m) = mu.asDiagonal();
+  const MatrixXd Ra = lambda.asDiagonal();
+  const RiccatiSolution ctrl = solve_dare(Aa, Ba, Qa, Ra);
+  RateLqgSolution s;
+  s.K = (Ra + Ba.transpose() * ctrl.X * Ba).ldlt().solve(Ba.transpose() * ctrl.X * Aa);
+  const MatrixXd Kx = s.K.leftCols(n), Ku = s.K.rightCols(m);
+
+  // the filter of the original plant (u is known)
+  const MatrixXd Wn = symmetric(p.G * p.W * p.G.transpose());
+  const MatrixXd P = solve_dare(p.A.transpose(), p.C.transpose(), Wn, p.V).X;
+  s.L = (p.C * P * p.C.transpose() + p.V).ldlt().solve(p.C * P).transpose();
+
+  // the closed loop of [x; xp; u(k-1)], driven by n and v:
+  // xf = L C x + (I - L C) xp + L v, du = -Kx xf - Ku u(k-1), u = u(k-1) + du
+  const Eigen::Index nc = 2 * n + m;
+  const MatrixXd I = MatrixXd::Identity(n, n);
+  MatrixXd Xf = MatrixXd::Zero(n, nc);
+  Xf.leftCols(n) = s.L * p.C;
+  Xf.middleCols(n, n) = I - s.L * p.C;
+  MatrixXd D = -Kx * Xf;  // du
+  D.rightCols(m) -= Ku;
+  const MatrixXd Dv = -Kx * s.L;
+  MatrixXd U = D;  // u
+  U.rightCols(m) += MatrixXd::Identity(m, m);
+  MatrixXd Acl(nc, nc);
+  Acl.topRows(n) = p.B * U;
+  Acl.topLeftCorner(n, n) += p.A;
+  Acl.middleRows(n, n) = p.A * Xf + p.B * U;
+  Acl.bottomRows(m) = U;
+  MatrixXd Bn = MatrixXd::Zero(nc, p.G.cols());
+  Bn.topRows(n) = p.G;
+  MatrixXd Bv(nc, r);
+  Bv << p.B * Dv, p.A * s.L + p.B * Dv, Dv;
+  s.spectral_radius = spectral_radius(Acl);
+  s.covariance = solve_discrete_lyapunov(
+      Acl, symmetric(Bn * p.W * Bn.transpose() + Bv * p.V * Bv.transpose()));
+  s.output_variance = (p.Cz * s.covariance.topLeftCorner(n, n) * p.Cz.transpose())(0, 0);
+  s.input_variance = (U * s.covariance * U.transpose() + Dv * p.V * Dv.transpose()).diagonal();
+  s.step_variance = (D * s.covariance * D.transpose() + Dv * p.V * Dv.transpose()).diagonal();
+  return s;
+}
+
+namespace {
+
+// value / cap - 1 of constraint j (deflections first, then rates)
+double excess(const RateLqgSolution& s, const VarianceCaps& caps, Eigen::Index j) {
+  const Eigen::Index m = caps.input_cap.size();
+  return j < m ? s.input_variance(j) / caps.input_cap(j) - 1.0
+               : s.step_variance(j - m) / caps.step_cap(j - m) - 1.0;
+}
+
+double kkt_residual(const RateLqgSolution& s, const VarianceCaps& caps, const Eigen::VectorXd& mu,
+                    const Eigen::VectorXd& lambda, double lambda_floor) {
+  const Eigen::Index m = mu.size();
+  double worst = 0;
+  for (Eigen::Index j = 0; j < 2 * m; ++j) {
+    if (j < m && !std::isfinite(caps.input_cap(j))) continue;
+    const double e = excess(s, caps, j);
+    const bool zero = j < m ? mu(j) == 0 : lambda(j - m) <= lambda_floor * (1 + 1e-9);
+    worst = std::max(worst, zero ? std::max(0.0, e) : std::abs(e));
+  }
+  return worst;
+}
+
+}  // namespace
+
+ConstrainedLqgSolution solve_rate_limited_lqg(const LqgProblem& p, const VarianceCaps& caps,
+                                              double tol, int max_sweeps) {
+  const Eigen::Index m = p.B.cols();
+  if (caps.input_cap.size() != m || caps.step_cap.size() != m) {
+    throw std::invalid_argument("solve_rate_limited_lqg: one input and one step cap per input");
+  }
+  if (!(caps.input_cap.array() > 0).all() || !(caps.step_cap.array() > 0).all() ||
+      !caps.step_cap.allFinite()) {
+    throw std::invalid_argument("solve_rate_limited_lqg: the caps must be > 0 (step caps finite)");
+  }
+  const double lambda_start = 1.0, lambda_floor = 1e-9 * lambda_start;
+  const double decade = std::log(10.0);
+  ConstrainedLqgSolution out;
+  out.mu = Eigen::VectorXd::Zero(m);
+  out.lambda = Eigen::VectorXd::Constant(m, lambda_start);
+  out.lqg = solve_rate_lqg(p, out.mu, out.lambda);
+  out.solves = 1;
+
+  // the multiplier of constraint j, and the solution with it set to w
+  auto multiplier = [&](Eigen::Index j) -> double& {
+    return j < m ? out.mu(j) : out.lambda(j - m);
+  };
+  auto solve_at = [&](Eigen::Index j, double w) {
+    Eigen::VectorXd mu = out.mu, lambda = out.lambda;
+    (j < m ? mu(j) : lambda(j - m)) = w;
+    ++out.solves;
+    return solve_rate_lqg(p, mu, lambda);
+  };
+  // one coordinate step: constraint j with equality, or its multiplier at its least
+  auto coordinate = [&](Eigen::Index j) {
+    const bool deflection = j < m;
+    if (deflection && !std::isfinite(caps.input_cap(j))) return;
+    double w = multiplier(j);
+    double e = excess(out.lqg, caps, j);
+    const double least = deflection ? 0.0 : lambda_floor;
+    if (std::abs(e) <= 0.1 * tol || (e < 0 && w <= least)) return;
+    if (e < 0 && deflection) {
+      RateLqgSolution z = solve_at(j, 0.0);
+      if (excess(z, caps, j) <= 0) {
+        multiplier(j) = 0.0;
+        out.lqg = std::move(z);
+        return;
+      }
+    }
+    // bracket the root of f(t) = log(value / cap), t = log w
+    auto f_of = [&](const RateLqgSolution& s) { return std::log1p(excess(s, caps, j)); };
+    double ta = std::log(w > 0 ? w : lambda_start), fa;
+    RateLqgSolution sa = w > 0 ? out.lqg : solve_at(j, std::exp(ta));
+    fa = f_of(sa);
+    double tb = ta, fb = fa;
+    RateLqgSolution sb = sa;
+    for (int i = 0; i < 60 && (fa > 0) == (fb > 0); ++i) {
+      ta = tb;
+      fa = fb;
+      sa = std::move(sb);
+      tb = ta + (fa > 0 ? decade : -decade);
+      if (!deflection && std::exp(tb) <= lambda_floor) tb = std::log(lambda_floor);
+      try {
+        sb = solve_at(j, std::exp(tb));
+      } catch (const std::runtime_error&) {
+        if (fa > 0) throw;  // cannot raise the weight: the problem is broken
+        sb = sa;            // the cheap end failed: stay at the last solvable weight
+        tb = ta;
+        break;
+      }
+      fb = f_of(sb);
+      if (!deflection && tb <= std::log(lambda_floor) && fb < 0) break;
+    }
+    if ((fa > 0) == (fb > 0)) {  // no sign change: the least weight is still slack
+      multiplier(j) = std::max(least, std::exp(tb));
+      out.lqg = std::move(sb);
+      return;
+    }
+    // Illinois (regula falsi with halving of the retained end's value)
+    int side = 0;
+    for (int i = 0; i < 100; ++i) {
+      const double t = (ta * fb - tb * fa) / (fb - fa);
+      RateLqgSolution st = solve_at(j, std::exp(t));
+      const double ft = f_of(st);
+      if (std::abs(std::expm1(ft)) <= 0.1 * tol || std::abs(tb - ta) < 1e-13) {
+        multiplier(j) = std::exp(t);
+        out.lqg = std::move(st);
+        return;
+      }
+      if ((ft > 0) == (fa > 0)) {
+        ta = t;
+        fa = ft;
+        if (side == -1) fb *= 0.5;
+        side = -1;
+      } else {
+        tb = t;
+        fb = ft;
+        if (side == 1) fa *= 0.5;
+        side = 1;
+      }
+    }
+    const double t = 0.5 * (ta + tb);
+    multiplier(j) = std::exp(t);
+    out.lqg = solve_at(j, std::exp(t));
+  };
+
+  for (out.sweeps = 0; out.sweeps < max_sweeps; ++out.sweeps) {
+    out.kkt_residual = kkt_residual(out.lqg, caps, out.mu, out.lambda, lambda_floor);
+    if (out.kkt_residual <= tol) {
+      out.converged = true;
+      break;
+    }
+    for (Eigen::Index j = 0; j < 2 * m; ++j) coordinate(j);
+  }
+  out.kkt_residual = kkt_residual(out.lqg, caps, out.mu, out.lambda, lambda_floor);
+  out.converged = out.kkt_residual <= tol;
+  double g = out.lqg.output_variance;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    if (out.mu(i) > 0) g += out.mu(i) * (out.lqg.input_variance(i) - caps.input_cap(i));
+    g += out.lambda(i) * (out.lqg.step_variance(i) - caps.step_cap(i));
+  }
+  out.bound_variance = g;
+  return out;
+}
+
 double ShapingFilter::density(double omega) const {
   const double a = omega0 * omega0 - omega * omega;
   const double b = 2.0 * zeta * omega0 * omega;

@@ -68,6 +68,71 @@ struct LqgSolution {
 // for inconsistent sizes.
 LqgSolution solve_lqg(const LqgProblem& p);
 
+// ---- the rate- and deflection-limited bound ----------------------------------
+//
+// The plant of an LqgProblem (its rho unused) with the input as a state:
+// u(k) = u(k-1) + du(k), the new input du. For multipliers mu_i >= 0
+// (deflection) and lambda_i > 0 (rate) the LQG of the augmented plant
+// [x; u(k-1)] with the cost
+//   E (Cz x)^2 + sum_i mu_i E u_i^2 + sum_i lambda_i E du_i^2
+// minimizes that cost over all causal controllers with these measurements
+// (which know their own past inputs). Its estimator is the current
+// estimator of the original plant (u(k-1) is known exactly, not estimated):
+// xf = xp + L (y - C xp), du = -Kx xf - Ku u(k-1), xp(k+1) = A xf + B u.
+struct RateLqgSolution {
+  Eigen::MatrixXd K;  // du = -K [xf; u(k-1)]
+  Eigen::MatrixXd L;
+  Eigen::MatrixXd covariance;      // stationary covariance of [x; xp; u(k-1)]
+  double output_variance = 0;      // E (Cz x)^2
+  Eigen::VectorXd input_variance;  // E u_i^2
+  Eigen::VectorXd step_variance;   // E du_i^2
+  double spectral_radius = 0;      // of the closed loop
+};
+RateLqgSolution solve_rate_lqg(const LqgProblem& plant, const Eigen::VectorXd& mu,
+                               const Eigen::VectorXd& lambda);
+
+// Variance caps per input: E u_i^2 <= input_cap_i, E du_i^2 <= step_cap_i
+// (a controller with |u_i| <= limit_i and |du_i| <= rate_limit Ts meets
+// them with limit_i^2 and (rate_limit Ts)^2). An input cap of +inf is no
+// constraint.
+struct VarianceCaps {
+  Eigen::VectorXd input_cap;
+  Eigen::VectorXd step_cap;
+};
+
+struct ConstrainedLqgSolution {
+  // The dual value g(mu, lambda) = E z^2 + sum mu_i (E u_i^2 - input_cap_i)
+  // + sum lambda_i (E du_i^2 - step_cap_i) at the final multipliers: for
+  // ANY multipliers >= 0 it is at most E z^2 of every causal controller that
+  // meets the caps (weak duality: such a controller's E z^2 is at least its
+  // Lagrangian, which is at least the Lagrangian's minimum, the LQG's), so
+  // it is a lower bound whether or not the search converged; at the dual
+  // optimum it equals E z^2 of the constrained optimum.
+  double bound_variance = 0;
+  RateLqgSolution lqg;  // at the final multipliers
+  Eigen::VectorXd mu, lambda;
+  // max over the constraints of |value / cap - 1| for a positive multiplier,
+  // max(0, value / cap - 1) for a zero one (the KKT conditions' residual)
+  double kkt_residual = 0;
+  bool converged = false;
+  int sweeps = 0;  // coordinate sweeps over the multipliers
+  int solves = 0;  // solve_rate_lqg calls
+};
+
+// Maximizes the dual g over the multipliers by coordinate ascent: g is
+// concave and its derivative in a multiplier is that constraint's
+// value - cap, non-increasing in the multiplier, so each step sets one
+// multiplier where its constraint holds with equality (bracketing and
+// the Illinois method on log multiplier against log value / cap), or a
+// deflection multiplier to 0 when its constraint is slack there (a rate
+// multiplier to its floor, 1e-9, the same way: its term in the dual value
+// is then -1e-9 times the slack, so give slack rate caps near their use).
+// Sweeps until kkt_residual <= tol (converged) or max_sweeps. Throws
+// std::invalid_argument for caps of the wrong size or not > 0, and
+// std::runtime_error from the solvers.
+ConstrainedLqgSolution solve_rate_limited_lqg(const LqgProblem& plant, const VarianceCaps& caps,
+                                              double tol = 1e-6, int max_sweeps = 200);
+
 // A second-order shaping filter H(s) = gain s / (s^2 + 2 zeta omega0 s +
 // omega0^2) driven by white noise of unit two-sided intensity: its output
 // has the one-sided spectrum |H(i w)|^2 / pi and variance
