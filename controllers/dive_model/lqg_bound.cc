@@ -214,13 +214,13 @@ double excess(const RateLqgSolution& s, const VarianceCaps& caps, Eigen::Index j
 }
 
 double kkt_residual(const RateLqgSolution& s, const VarianceCaps& caps, const Eigen::VectorXd& mu,
-                    const Eigen::VectorXd& lambda, double lambda_floor) {
+                    const Eigen::VectorXd& lambda, double floor) {
   const Eigen::Index m = mu.size();
   double worst = 0;
   for (Eigen::Index j = 0; j < 2 * m; ++j) {
     if (j < m && !std::isfinite(caps.input_cap(j))) continue;
     const double e = excess(s, caps, j);
-    const bool zero = j < m ? mu(j) == 0 : lambda(j - m) <= lambda_floor * (1 + 1e-9);
+    const bool zero = (j < m ? mu(j) : lambda(j - m)) <= floor * (1 + 1e-9);
     worst = std::max(worst, zero ? std::max(0.0, e) : std::abs(e));
   }
   return worst;
@@ -238,11 +238,11 @@ ConstrainedLqgSolution solve_rate_limited_lqg(const LqgProblem& p, const Varianc
       !caps.step_cap.allFinite()) {
     throw std::invalid_argument("solve_rate_limited_lqg: the caps must be > 0 (step caps finite)");
   }
-  const double lambda_start = 1.0, lambda_floor = 1e-9 * lambda_start;
+  const double start = 1.0, floor = kMultiplierFloor;
   const double decade = std::log(10.0);
   ConstrainedLqgSolution out;
-  out.mu = Eigen::VectorXd::Zero(m);
-  out.lambda = Eigen::VectorXd::Constant(m, lambda_start);
+  out.mu = (caps.input_cap.array().isFinite()).select(floor, Eigen::VectorXd::Zero(m));
+  out.lambda = Eigen::VectorXd::Constant(m, start);
   out.lqg = solve_rate_lqg(p, out.mu, out.lambda);
   out.solves = 1;
 
@@ -260,44 +260,37 @@ ConstrainedLqgSolution solve_rate_limited_lqg(const LqgProblem& p, const Varianc
   auto coordinate = [&](Eigen::Index j) {
     const bool deflection = j < m;
     if (deflection && !std::isfinite(caps.input_cap(j))) return;
-    double w = multiplier(j);
-    double e = excess(out.lqg, caps, j);
-    const double least = deflection ? 0.0 : lambda_floor;
-    if (std::abs(e) <= 0.1 * tol || (e < 0 && w <= least)) return;
-    if (e < 0 && deflection) {
-      RateLqgSolution z = solve_at(j, 0.0);
-      if (excess(z, caps, j) <= 0) {
-        multiplier(j) = 0.0;
-        out.lqg = std::move(z);
-        return;
-      }
-    }
+    const double w = multiplier(j);
+    const double e = excess(out.lqg, caps, j);
+    if (std::abs(e) <= 0.1 * tol || (e < 0 && w <= floor * (1 + 1e-9))) return;
     // bracket the root of f(t) = log(value / cap), t = log w
     auto f_of = [&](const RateLqgSolution& s) { return std::log1p(excess(s, caps, j)); };
-    double ta = std::log(w > 0 ? w : lambda_start), fa;
-    RateLqgSolution sa = w > 0 ? out.lqg : solve_at(j, std::exp(ta));
-    fa = f_of(sa);
+    double ta = std::log(w), fa = f_of(out.lqg);
+    RateLqgSolution sa = out.lqg;
     double tb = ta, fb = fa;
     RateLqgSolution sb = sa;
+    bool at_floor = false;
     for (int i = 0; i < 60 && (fa > 0) == (fb > 0); ++i) {
       ta = tb;
       fa = fb;
       sa = std::move(sb);
       tb = ta + (fa > 0 ? decade : -decade);
-      if (!deflection && std::exp(tb) <= lambda_floor) tb = std::log(lambda_floor);
+      at_floor = tb <= std::log(floor);
+      if (at_floor) tb = std::log(floor);
       try {
-        sb = solve_at(j, std::exp(tb));
+        sb = solve_at(j, at_floor ? floor : std::exp(tb));
       } catch (const std::runtime_error&) {
         if (fa > 0) throw;  // cannot raise the weight: the problem is broken
         sb = sa;            // the cheap end failed: stay at the last solvable weight
         tb = ta;
+        at_floor = false;
         break;
       }
       fb = f_of(sb);
-      if (!deflection && tb <= std::log(lambda_floor) && fb < 0) break;
+      if (at_floor && fb < 0) break;
     }
     if ((fa > 0) == (fb > 0)) {  // no sign change: the least weight is still slack
-      multiplier(j) = std::max(least, std::exp(tb));
+      multiplier(j) = at_floor ? floor : std::exp(tb);
       out.lqg = std::move(sb);
       return;
     }
@@ -330,18 +323,20 @@ ConstrainedLqgSolution solve_rate_limited_lqg(const LqgProblem& p, const Varianc
   };
 
   for (out.sweeps = 0; out.sweeps < max_sweeps; ++out.sweeps) {
-    out.kkt_residual = kkt_residual(out.lqg, caps, out.mu, out.lambda, lambda_floor);
+    out.kkt_residual = kkt_residual(out.lqg, caps, out.mu, out.lambda, floor);
     if (out.kkt_residual <= tol) {
       out.converged = true;
       break;
     }
     for (Eigen::Index j = 0; j < 2 * m; ++j) coordinate(j);
   }
-  out.kkt_residual = kkt_residual(out.lqg, caps, out.mu, out.lambda, lambda_floor);
+  out.kkt_residual = kkt_residual(out.lqg, caps, out.mu, out.lambda, floor);
   out.converged = out.kkt_residual <= tol;
   double g = out.lqg.output_variance;
   for (Eigen::Index i = 0; i < m; ++i) {
-    if (out.mu(i) > 0) g += out.mu(i) * (out.lqg.input_variance(i) - caps.input_cap(i));
+    if (std::isfinite(caps.input_cap(i))) {
+      g += out.mu(i) * (out.lqg.input_variance(i) - caps.input_cap(i));
+    }
     g += out.lambda(i) * (out.lqg.step_variance(i) - caps.step_cap(i));
   }
   out.bound_variance = g;

@@ -111,25 +111,33 @@ struct ConstrainedLqgSolution {
   double bound_variance = 0;
   RateLqgSolution lqg;  // at the final multipliers
   Eigen::VectorXd mu, lambda;
-  // max over the constraints of |value / cap - 1| for a positive multiplier,
-  // max(0, value / cap - 1) for a zero one (the KKT conditions' residual)
+  // max over the constraints of |value / cap - 1| for a multiplier above
+  // kMultiplierFloor, max(0, value / cap - 1) for one at it (the residual
+  // of the KKT conditions)
   double kkt_residual = 0;
   bool converged = false;
   int sweeps = 0;  // coordinate sweeps over the multipliers
   int solves = 0;  // solve_rate_lqg calls
 };
 
+// The least multiplier of a finite cap: the dual search keeps every
+// multiplier at or above it (a zero deflection weight would leave the
+// trim of pitch and fins that holds depth unpenalized, no stabilizing
+// Riccati solution); a slack constraint's term in the dual value is then
+// -kMultiplierFloor times its slack, so the bound is lower by at most
+// that (1e-9 m^2/rad^2 x 0.27 rad^2 for a 30 deg fin).
+inline constexpr double kMultiplierFloor = 1e-9;
+
 // Maximizes the dual g over the multipliers by coordinate ascent: g is
 // concave and its derivative in a multiplier is that constraint's
 // value - cap, non-increasing in the multiplier, so each step sets one
-// multiplier where its constraint holds with equality (bracketing and
-// the Illinois method on log multiplier against log value / cap), or a
-// deflection multiplier to 0 when its constraint is slack there (a rate
-// multiplier to its floor, 1e-9, the same way: its term in the dual value
-// is then -1e-9 times the slack, so give slack rate caps near their use).
-// Sweeps until kkt_residual <= tol (converged) or max_sweeps. Throws
-// std::invalid_argument for caps of the wrong size or not > 0, and
-// std::runtime_error from the solvers.
+// multiplier where its constraint holds with equality (bracketing by
+// decades and the Illinois method on log multiplier against log
+// value / cap), or at kMultiplierFloor when its constraint is slack there.
+// Starts at rate multipliers 1 and deflection multipliers at the floor (0
+// for an infinite cap, which stays 0). Sweeps until kkt_residual <= tol
+// (converged) or max_sweeps. Throws std::invalid_argument for caps of the
+// wrong size or not > 0, and std::runtime_error from the solvers.
 ConstrainedLqgSolution solve_rate_limited_lqg(const LqgProblem& plant, const VarianceCaps& caps,
                                               double tol = 1e-6, int max_sweeps = 200);
 

@@ -347,6 +347,14 @@ DepthBound lqg_depth_bound(const Scenario& s) {
       }
     }
   }
+  // the rate- and deflection-limited bound: per-elevator variance caps
+  const ActuatorLimits& lim = s.constraints.actuator;
+  VarianceCaps caps;
+  caps.input_cap =
+      Eigen::Vector2d(lim.bow_limit * lim.bow_limit, lim.stern_limit * lim.stern_limit);
+  caps.step_cap = Eigen::VectorXd::Constant(2, (lim.rate_limit * Ts) * (lim.rate_limit * Ts));
+  r.rate_bound = solve_rate_limited_lqg(p, caps);
+  r.depth_rmse_rate = std::sqrt(std::max(0.0, r.rate_bound.bound_variance));
   return r;
 }
 
@@ -400,12 +408,17 @@ ordered_json benchmark_leaderboard(
       "independent second-order shaping filters K s/(s^2 + 2 zeta w0 s + w0^2) fitted to "
       "their encounter spectra at the depth (Morison inertia load on the scenario's "
       "cylinder), the physical load mapping, and the scenario's sensor noise; current "
-      "estimator; input weight rho lowered until the depth variance converged";
+      "estimator; input weight rho lowered until the depth variance converged. "
+      "depth_rmse_deflection: rho raised until E u'u = bow_limit^2 + stern_limit^2. "
+      "depth_rmse_rate: the input as a state (u(k) = u(k-1) + du(k)), per elevator E u_i^2 "
+      "<= limit_i^2 and E du_i^2 <= (rate_limit Ts)^2 by Lagrange multipliers (the LQG of "
+      "the multiplier-weighted cost), the dual maximized by coordinate ascent; the square "
+      "root of the dual value";
   ordered_json bound_ss = ordered_json::object();
   std::vector<double> bound_mean(suite.sea_states.size(), 0.0);
   for (size_t si = 0; si < suite.sea_states.size(); ++si) {
     ordered_json conds = ordered_json::array();
-    double sum = 0, sum_deflection = 0;
+    double sum = 0, sum_deflection = 0, sum_rate = 0;
     long count = 0;
     for (size_t di = 0; di < suite.depths.size(); ++di) {
       const Sweep& sw = sweeps[0][si][di];
@@ -414,6 +427,7 @@ ordered_json benchmark_leaderboard(
         const DepthBound db = lqg_depth_bound(run.scenario);
         sum += db.depth_rmse;
         sum_deflection += db.depth_rmse_deflection;
+        sum_rate += db.depth_rmse_rate;
         ++count;
         conds.push_back(
             {{"heading_deg", suite.headings_deg[point]},
@@ -423,6 +437,19 @@ ordered_json benchmark_leaderboard(
              {"rho", db.rho},
              {"depth_rmse_deflection", db.depth_rmse_deflection},
              {"rho_deflection", db.rho_deflection},
+             {"depth_rmse_rate", db.depth_rmse_rate},
+             {"rate_bound",
+              {{"deflection_multipliers", {db.rate_bound.mu(kBow), db.rate_bound.mu(kStern)}},
+               {"rate_multipliers", {db.rate_bound.lambda(kBow), db.rate_bound.lambda(kStern)}},
+               {"deflection_rms",
+                {std::sqrt(db.rate_bound.lqg.input_variance(kBow)),
+                 std::sqrt(db.rate_bound.lqg.input_variance(kStern))}},
+               {"step_rms",
+                {std::sqrt(db.rate_bound.lqg.step_variance(kBow)),
+                 std::sqrt(db.rate_bound.lqg.step_variance(kStern))}},
+               {"depth_rmse_primal", std::sqrt(db.rate_bound.lqg.output_variance)},
+               {"kkt_residual", db.rate_bound.kkt_residual},
+               {"converged", db.rate_bound.converged}}},
              {"heave_force_std", db.heave_force_std},
              {"pitch_moment_std", db.pitch_moment_std},
              {"heave_filter",
@@ -435,6 +462,7 @@ ordered_json benchmark_leaderboard(
     bound_ss[suite.sea_states[si].name] = {
         {"depth_rmse", number(bound_mean[si])},
         {"depth_rmse_deflection", number(count ? sum_deflection / count : NAN)},
+        {"depth_rmse_rate", number(count ? sum_rate / count : NAN)},
         {"conditions", conds}};
   }
   bound["by_sea_state"] = bound_ss;
@@ -499,6 +527,8 @@ ordered_json benchmark_leaderboard(
       r["ratio_to_bound"] = number(mean / bound_mean[si]);
       r["ratio_to_deflection_bound"] =
           number(mean / bound_ss[suite.sea_states[si].name]["depth_rmse_deflection"].get<double>());
+      r["ratio_to_rate_bound"] =
+          number(mean / bound_ss[suite.sea_states[si].name]["depth_rmse_rate"].get<double>());
       r["max_abs_pitch_deg"] = number(max_pitch * kRadToDeg);
       r["pitch_violation_runs"] = pitch_runs;
       r["pitch_violation_samples"] = pitch_samples;
@@ -545,15 +575,18 @@ std::string leaderboard_markdown(const ordered_json& b) {
        "the H2-optimal controller of the paper's linear model in the same wave load and "
        "sensor noise, without input limits; deflection-limited: the same with the input's "
        "mean square held to bow_limit^2 + stern_limit^2 (a bound for every controller "
-       "within the deflection limits); ratio: the controller's mean over the bound. Pitch "
+       "within the deflection limits); rate-limited: with each elevator's mean square "
+       "held to its limit^2 and its mean square step to (rate_limit Ts)^2 too (a bound "
+       "for every controller within the deflection and rate limits); ratio: the "
+       "controller's mean over the bound. Pitch "
        "violations: runs (samples) past the pitch bound. Depth-bound "
        "runs: runs that left [depth_min, depth_max] (a broach at 0 m). Elevator travel: "
        "per elevator, per second; rate use: RMS rate over the rate limit.\n\n";
   o << "| controller | sea state | runs | failed | depth RMSE [m] | 95 % CI [m] | LQG bound [m] "
-       "| ratio | deflection-limited bound [m] | ratio | max abs pitch [deg] | pitch violations | "
-       "depth-bound runs | elevator travel "
-       "[deg/s] | rate use |\n";
-  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "| ratio | deflection-limited bound [m] | ratio | rate-limited bound [m] | ratio | max abs "
+       "pitch [deg] | pitch violations | depth-bound runs | elevator travel [deg/s] | rate use "
+       "|\n";
+  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [name, per] : b["results"].items()) {
     for (const auto& [ss, r] : per.items()) {
       const auto& d = r["depth_rmse"];
@@ -563,7 +596,9 @@ std::string leaderboard_markdown(const ordered_json& b) {
         << f(b["bound"]["by_sea_state"][ss]["depth_rmse"], "%.4f") << " | "
         << f(r["ratio_to_bound"], "%.1f") << " | "
         << f(b["bound"]["by_sea_state"][ss]["depth_rmse_deflection"], "%.4f") << " | "
-        << f(r["ratio_to_deflection_bound"], "%.1f") << " | " << f(r["max_abs_pitch_deg"], "%.2f")
+        << f(r["ratio_to_deflection_bound"], "%.1f") << " | "
+        << f(b["bound"]["by_sea_state"][ss]["depth_rmse_rate"], "%.4f") << " | "
+        << f(r["ratio_to_rate_bound"], "%.2f") << " | " << f(r["max_abs_pitch_deg"], "%.2f")
         << " | " << r["pitch_violation_runs"].get<long>() << " ("
         << r["pitch_violation_samples"].get<long>() << ") | " << r["depth_bound_runs"].get<long>()
         << " | " << f(r["elevator_travel_deg_per_s"], "%.2f") << " | "
@@ -632,14 +667,16 @@ bool write_benchmark_figures(const BenchmarkSuite& suite, const ordered_json& b,
     }
     p.series.push_back(line);
   }
-  for (int k = 0; k < 2; ++k) {
+  const char* bound_keys[] = {"depth_rmse", "depth_rmse_deflection", "depth_rmse_rate"};
+  const char* bound_labels[] = {"LQG bound", "LQG bound, deflection-limited",
+                                "LQG bound, rate- and deflection-limited"};
+  for (int k = 0; k < 3; ++k) {
     report::Series lqg;
-    lqg.label = k == 0 ? "LQG bound" : "LQG bound, deflection-limited";
+    lqg.label = bound_labels[k];
     lqg.dashed = true;
     lqg.color = static_cast<int>(controllers.size()) + k;
     for (const auto& s : suite.sea_states) {
-      const auto& v =
-          b["bound"]["by_sea_state"][s.name][k == 0 ? "depth_rmse" : "depth_rmse_deflection"];
+      const auto& v = b["bound"]["by_sea_state"][s.name][bound_keys[k]];
       if (!v.is_number()) continue;
       lqg.x.push_back(s.number);
       lqg.y.push_back(v.get<double>());

@@ -118,6 +118,13 @@ struct DepthBound {
   // E z^2 + rho E u'u over all causal controllers).
   double depth_rmse_deflection = 0;
   double rho_deflection = 0;
+  // The same with the rate limit too (solve_rate_limited_lqg, the input
+  // as a state): per elevator E u_i^2 <= limit_i^2 and E du_i^2 <=
+  // (rate_limit Ts)^2, which every controller within the hard limits meets;
+  // the square root of the dual value, a lower bound for all of them on the
+  // linear plant at any multipliers (rate_bound.converged: at the optimum).
+  double depth_rmse_rate = 0;
+  ConstrainedLqgSolution rate_bound;
   ShapingFilter heave, pitch;
   double heave_force_std = 0, pitch_moment_std = 0;  // of the spectra [N], [N m]
 };
@@ -129,7 +136,8 @@ struct DepthBound {
 // vehicle.heave_mass, moment over vehicle.pitch_inertia, times
 // waves.load_scale), measured with the scenario's sensor noise (at least
 // 1e-6 m and rad). The input weight rho falls by decades from 1e-2 until
-// the depth variance changes by less than 0.1 % (or 1e-12). Throws
+// the depth variance changes by less than 0.1 % (or 1e-12); the limited
+// bounds take the limits of constraints.actuator. Throws
 // std::runtime_error if a Riccati equation has no solution.
 DepthBound lqg_depth_bound(const Scenario& s);
 

@@ -1,5 +1,6 @@
 // The benchmark's LQG bound: the analytic wave-load spectrum against the
-// time-domain Morison load of one realization, and the bound's ordering.
+// time-domain Morison load of one realization, and the bounds' ordering
+// (unlimited <= deflection-limited <= rate- and deflection-limited).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,6 +62,38 @@ TEST(LqgDepthBound, OrderedByNoiseWavesAndDeflection) {
   // in calm water only the sensor noise is left: far below the sea's bound
   const DepthBound calm = lqg_depth_bound(with_overrides(s, {{"waves.spectrum", "none"}}, "test"));
   EXPECT_LT(calm.depth_rmse, 0.1 * b.depth_rmse);
+}
+
+// Every constraint the rate-limited bound adds can only raise it: on the
+// benchmark's three seas at the paper's heading the rate-limited bound is
+// above the deflection-limited one, which is above the unlimited one; its
+// dual search ends at the optimum (each rate cap met with equality, each
+// deflection cap met or slack with its multiplier at the floor), where the dual
+// value equals the depth variance of its controller.
+TEST(LqgDepthBound, RateLimitedAboveDeflectionLimitedAboveUnlimited) {
+  for (const char* hs : {"0.3", "0.88", "1.9"}) {
+    const Scenario s = with_overrides(sea_state_3(45), {{"waves.significant_height", hs}}, "test");
+    const DepthBound b = lqg_depth_bound(s);
+    EXPECT_LE(b.depth_rmse, b.depth_rmse_deflection) << hs;
+    EXPECT_LT(b.depth_rmse_deflection, b.depth_rmse_rate) << hs;
+    const ConstrainedLqgSolution& r = b.rate_bound;
+    ASSERT_TRUE(r.converged) << hs;
+    EXPECT_LE(r.kkt_residual, 1e-6) << hs;
+    const ActuatorLimits& lim = s.constraints.actuator;
+    const double step = lim.rate_limit * s.controller.period();
+    const double limit[] = {lim.bow_limit, lim.stern_limit};
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_GT(r.lambda(i), 0) << hs;
+      EXPECT_NEAR(r.lqg.step_variance(i), step * step, 1e-6 * step * step) << hs << " fin " << i;
+      if (r.mu(i) > kMultiplierFloor) {
+        EXPECT_NEAR(r.lqg.input_variance(i), limit[i] * limit[i], 1e-6 * limit[i] * limit[i]);
+      } else {
+        EXPECT_LE(r.lqg.input_variance(i), limit[i] * limit[i] * (1 + 1e-6)) << hs << " fin " << i;
+      }
+    }
+    EXPECT_NEAR(r.bound_variance, r.lqg.output_variance, 1e-5 * r.lqg.output_variance) << hs;
+    EXPECT_NEAR(b.depth_rmse_rate * b.depth_rmse_rate, r.bound_variance, 1e-12) << hs;
+  }
 }
 
 }  // namespace

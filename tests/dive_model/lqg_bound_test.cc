@@ -169,7 +169,7 @@ TEST(SolveRateLimitedLqg, DeflectionCapOfAScalarPlantEqualsTheClosedForm) {
   caps.step_cap = Eigen::VectorXd::Constant(1, 1.0);
   const ConstrainedLqgSolution s = solve_rate_limited_lqg(exact_scalar_plant(a, b, W), caps);
   ASSERT_TRUE(s.converged);
-  EXPECT_GT(s.mu(0), 0);
+  EXPECT_GT(s.mu(0), kMultiplierFloor);
   EXPECT_NEAR(s.lqg.input_variance(0), c, 1e-6 * c);
   EXPECT_NEAR(s.bound_variance, expected, 1e-6 * expected);
   EXPECT_NEAR(s.lqg.output_variance, expected, 1e-6 * expected);
@@ -288,8 +288,8 @@ TEST(SolveRateLimitedLqg, TwoInputsMeetTheKktConditionsAtTheDualOptimum) {
   const ConstrainedLqgSolution s = solve_rate_limited_lqg(p, caps);
   ASSERT_TRUE(s.converged);
   // the caps chosen so that the first input's deflection binds, the second's does not
-  EXPECT_GT(s.mu(0), 0);
-  EXPECT_EQ(s.mu(1), 0);
+  EXPECT_GT(s.mu(0), kMultiplierFloor);
+  EXPECT_EQ(s.mu(1), kMultiplierFloor);
   EXPECT_NEAR(s.lqg.input_variance(0), caps.input_cap(0), 1e-6 * caps.input_cap(0));
   EXPECT_LT(s.lqg.input_variance(1), caps.input_cap(1));
   for (int i = 0; i < 2; ++i) {
@@ -312,7 +312,7 @@ TEST(SolveRateLimitedLqg, TwoInputsMeetTheKktConditionsAtTheDualOptimum) {
   for (double f : {0.7, 1.3}) {
     for (int i = 0; i < 2; ++i) {
       Eigen::Vector2d m2 = mu, l2 = lambda;
-      m2(i) = i == 1 ? 0.1 * mu(0) * (f - 0.6) : mu(i) * f;  // mu(1) = 0: only upward
+      m2(i) = i == 1 ? 0.1 * mu(0) * (f - 0.6) : mu(i) * f;  // mu(1) at the floor: only up
       l2(i) *= f;
       EXPECT_LT(dual(m2, lambda), s.bound_variance) << "mu " << i << " x " << f;
       EXPECT_LT(dual(mu, l2), s.bound_variance) << "lambda " << i << " x " << f;
