@@ -13,6 +13,8 @@
 
 #include "controllers/dive_model/units.h"
 #include "src/ocean/morison.h"
+#include "src/physics/mujoco_plant.h"
+#include "src/physics/vehicle_params.h"
 #include "src/plant/paper_model.h"
 #include "src/report/output_file.h"
 #include "src/report/plot.h"
@@ -222,13 +224,54 @@ Sweep benchmark_sweep(const BenchmarkSuite& suite, const BenchmarkController& c,
 
 // ---- the LQG bound --------------------------------------------------------------------
 
+namespace {
+
+// The strips whose Morison inertia the bound's spectra sum: body x, diameter,
+// length, the depth of their axis below the vehicle's reference point, and Cm.
+struct InertiaStrips {
+  std::vector<double> x, diameter, length;
+  double axis_depth = 0;
+  double cm = 0;
+  double water_density = ocean::kWaterDensity;
+};
+
+InertiaStrips inertia_strips_of(const Scenario& s) {
+  InertiaStrips out;
+  if (s.plant.type == PlantType::kPaper) {
+    const ocean::HullStrips strips = hull_strips_from(s);
+    out.x = strips.x;
+    out.diameter = strips.diameter;
+    out.length = strips.dx;
+    out.cm = s.waves.inertia_coefficient;
+    return out;
+  }
+  // the hull the MuJoCo plant flies: its MJCF's strips, as perturbed
+  physics::VehicleParams p;
+  try {
+    physics::ModelPtr m = physics::load_mjcf(s.model_path());
+    p = physics::load_vehicle_params(m.get(), s.model_path());
+    physics::apply_perturbation(s.perturb, m.get(), &p);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(s.source + ": plant.model: " + e.what());
+  }
+  out.x = p.strip_x;
+  out.diameter = p.strip_diameter;
+  out.length = p.strip_length;
+  out.axis_depth = p.axis_z;
+  out.cm = p.inertia_cm;
+  out.water_density = p.water_density;
+  return out;
+}
+
+}  // namespace
+
 LoadSpectra wave_load_spectra(const Scenario& s, double depth) {
   LoadSpectra out;
   const ocean::SeaSpec& sea = s.waves.sea;
   if (sea.spectrum == ocean::SpectrumType::kNone) return out;
   const ocean::TargetSpectrum spectrum(sea);
-  const ocean::HullStrips strips = hull_strips_from(s);
-  const double cm = s.waves.inertia_coefficient;
+  const InertiaStrips strips = inertia_strips_of(s);
+  const double cm = strips.cm, z = depth + strips.axis_depth;
   const double U = s.vehicle.speed, ch = std::cos(sea.heading);
   const int n = 4000;
   const double dw = (sea.omega_max - sea.omega_min) / n;
@@ -240,11 +283,11 @@ LoadSpectra wave_load_spectra(const Scenario& s, double depth) {
   for (int i = 0; i < n; ++i) {
     const double w = sea.omega_min + (i + 0.5) * dw;
     const double k = w * w / ocean::kGravity;
-    const double acc = w * w * std::exp(-k * depth);  // per metre of amplitude
+    const double acc = w * w * std::exp(-k * z);  // per metre of amplitude
     std::complex<double> hz = 0, hm = 0;
     for (size_t j = 0; j < strips.x.size(); ++j) {
       const double a = M_PI * strips.diameter[j] * strips.diameter[j] / 4.0;
-      const std::complex<double> f = ocean::kWaterDensity * cm * a * strips.dx[j] * acc *
+      const std::complex<double> f = strips.water_density * cm * a * strips.length[j] * acc *
                                      std::polar(1.0, -k * ch * strips.x[j]);
       hz += f;
       hm -= strips.x[j] * f;

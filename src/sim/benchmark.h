@@ -92,13 +92,22 @@ Sweep benchmark_sweep(const BenchmarkSuite& suite, const BenchmarkController& c,
 
 // The one-sided spectra of the wave heave force [N^2 s/rad] and pitch
 // moment [(N m)^2 s/rad] over the encounter frequency (bins of d_omega
-// from 0) on the scenario's hull (hull_strips_from: waves.strips strips of
-// a vehicle.length x vehicle.diameter cylinder) running level at
-// vehicle.speed and `depth` through the scenario's sea: the Morison
-// inertia load of each wave frequency (rho Cm A times the fluid's vertical
-// acceleration, summed over the strips with their phase along the hull),
-// its variance S(omega) d_omega put in the bin of |omega - k U cos(heading)|.
-// The drag term (quadratic, a few per cent of the load) is left out.
+// from 0) on the hull the scenario's plant flies, running level at
+// vehicle.speed with its reference point at `depth` through the scenario's
+// sea: the Morison inertia load of each wave frequency (rho Cm A times the
+// fluid's vertical acceleration at the strip's axis, summed over the strips
+// with their phase along the hull), its variance S(omega) d_omega put in
+// the bin of |omega - k U cos(heading)|. The hull: for plant.type paper
+// the waves.strips strips of a vehicle.length x vehicle.diameter cylinder
+// with waves.inertia_coefficient (hull_strips_from, the load the paper
+// plant gets); for plant.type mujoco the MJCF's strips (station, diameter,
+// length, axis depth, hull_inertia_cm, water density, after the
+// scenario's perturb.*), the strip part of the plant's wave_heave_force and
+// wave_pitch_moment. Left out: the drag term (quadratic, a few per cent of
+// the load); for MuJoCo also the change of buoyancy under the wave, zero to
+// first order while hull and mast are submerged (a clipping nonlinearity
+// when a trough bares the mast top, 0.5 m under the still surface at
+// 3.5 m). Throws ScenarioError if plant.model cannot be read.
 struct LoadSpectra {
   std::vector<double> omega;
   std::vector<double> heave;

@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
 
 #include "src/sim/benchmark.h"
 #include "src/sim/ocean_setup.h"
+#include "src/sim/run.h"
 
 namespace auvdive {
 namespace {
@@ -42,6 +46,73 @@ TEST(WaveLoadSpectra, VarianceEqualsTheTimeDomainLoadOfARealization) {
     }
     EXPECT_NEAR(std::sqrt(sz / n), std::sqrt(vz), 0.05 * std::sqrt(vz)) << heading;
     EXPECT_NEAR(std::sqrt(sm / n), std::sqrt(vm), 0.05 * std::sqrt(vm)) << heading;
+  }
+}
+
+// The benchmark's MuJoCo scenario (PID) in sea state 3 at `heading_deg`,
+// `depth` and `duration` seconds, statistics after 40 s.
+Scenario mujoco_sea_state_3(double heading_deg, double depth, double duration) {
+  const auto num = [](double v) { return std::to_string(v); };
+  return load_scenario(std::string(AUVDIVE_SOURCE_DIR) + "/scenarios/benchmark/base.yaml",
+                       {{"controller.type", "pid"},
+                        {"waves.significant_height", "0.88"},
+                        {"waves.peak_period", "7.5"},
+                        {"waves.encounter_angle_deg", num(heading_deg)},
+                        {"waves.seed", "11"},
+                        {"seed", "11"},
+                        {"reference.depth", num(depth)},
+                        {"initial.depth", num(depth)},
+                        {"constraints.depth_min", "0"},
+                        {"constraints.depth_max", num(depth + 2)},
+                        {"duration", num(duration)},
+                        {"metrics.steady_start", "40"}});
+}
+
+// For the MuJoCo plant the spectra are the load of the MJCF's hull, not of
+// the scenario's cylinder: their standard deviations against the settled
+// wave_heave_force and wave_pitch_moment of a MuJoCo run (the plant's own
+// sum over its strips, drag and buoyancy change included) in the same sea.
+// Tolerance: three standard errors of a standard deviation estimated from
+// the run's window, from the spectrum itself (a Gaussian process over T
+// seconds: relative error of the variance sqrt(2 pi int S^2 dw / T) / var,
+// half that for the standard deviation), plus 5 % for what the linear
+// load leaves out (drag, the vehicle's own motion, the mast baring in a
+// deep trough). The paper's cylinder, 1.5 times the load, fails it.
+TEST(WaveLoadSpectra, MujocoHullMatchesTheLoadOfAMujocoRun) {
+  const double duration = 1000, window = duration - 40;
+  for (auto [heading, depth] :
+       {std::pair{45.0, 3.5}, std::pair{135.0, 3.5}, std::pair{45.0, 6.0}}) {
+    const Scenario s = mujoco_sea_state_3(heading, depth, duration);
+    const LoadSpectra sp = wave_load_spectra(s, depth);
+    double vz = 0, vm = 0, qz = 0, qm = 0;
+    for (size_t i = 0; i < sp.omega.size(); ++i) {
+      vz += sp.heave[i] * sp.d_omega;
+      vm += sp.pitch[i] * sp.d_omega;
+      qz += sp.heave[i] * sp.heave[i] * sp.d_omega;
+      qm += sp.pitch[i] * sp.pitch[i] * sp.d_omega;
+    }
+    const double ez = 0.5 * std::sqrt(2 * M_PI * qz / window) / vz;
+    const double em = 0.5 * std::sqrt(2 * M_PI * qm / window) / vm;
+    RunOptions opt;
+    opt.quiet = true;
+    opt.figures = false;
+    const RunOutcome run = execute_run(s, opt);
+    ASSERT_TRUE(run.ok) << run.status;
+    const double z = run.metrics.wave_heave_force_std_settled;
+    const double m = run.metrics.wave_pitch_moment_std_settled;
+    EXPECT_NEAR(z, std::sqrt(vz), (3 * ez + 0.05) * std::sqrt(vz)) << heading << " deg, " << depth;
+    EXPECT_NEAR(m, std::sqrt(vm), (3 * em + 0.05) * std::sqrt(vm)) << heading << " deg, " << depth;
+    // the paper plant's cylinder is not that hull
+    Scenario paper = s;
+    paper.plant.type = PlantType::kPaper;
+    const LoadSpectra cyl = wave_load_spectra(paper, depth);
+    double cz = 0;
+    for (size_t i = 0; i < cyl.omega.size(); ++i) cz += cyl.heave[i] * cyl.d_omega;
+    EXPECT_GT(std::sqrt(cz), (1 + 3 * ez + 0.05) * z) << heading << " deg, " << depth;
+    std::printf(
+        "%g deg %g m: heave %.1f N (spectrum %.1f, se %.3f), pitch %.1f N m (spectrum "
+        "%.1f, se %.3f), cylinder heave %.1f N\n",
+        heading, depth, z, std::sqrt(vz), ez, m, std::sqrt(vm), em, std::sqrt(cz));
   }
 }
 
