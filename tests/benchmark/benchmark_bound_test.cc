@@ -53,19 +53,23 @@ TEST(WaveLoadSpectra, VarianceEqualsTheTimeDomainLoadOfARealization) {
 // `depth` and `duration` seconds, statistics after 40 s.
 Scenario mujoco_sea_state_3(double heading_deg, double depth, double duration) {
   const auto num = [](double v) { return std::to_string(v); };
-  return load_scenario(std::string(AUVDIVE_SOURCE_DIR) + "/scenarios/benchmark/base.yaml",
-                       {{"controller.type", "pid"},
-                        {"waves.significant_height", "0.88"},
-                        {"waves.peak_period", "7.5"},
-                        {"waves.encounter_angle_deg", num(heading_deg)},
-                        {"waves.seed", "11"},
-                        {"seed", "11"},
-                        {"reference.depth", num(depth)},
-                        {"initial.depth", num(depth)},
-                        {"constraints.depth_min", "0"},
-                        {"constraints.depth_max", num(depth + 2)},
-                        {"duration", num(duration)},
-                        {"metrics.steady_start", "40"}});
+  return load_scenario(
+      std::string(AUVDIVE_SOURCE_DIR) + "/scenarios/benchmark/base.yaml",
+      {{"controller.type", "pid"},
+       // base.yaml's models/dolphin_mk2.xml is found from the
+       // repository's root; ctest runs in the build directory
+       {"plant.model", std::string(AUVDIVE_SOURCE_DIR) + "/models/dolphin_mk2.xml"},
+       {"waves.significant_height", "0.88"},
+       {"waves.peak_period", "7.5"},
+       {"waves.encounter_angle_deg", num(heading_deg)},
+       {"waves.seed", "11"},
+       {"seed", "11"},
+       {"reference.depth", num(depth)},
+       {"initial.depth", num(depth)},
+       {"constraints.depth_min", "0"},
+       {"constraints.depth_max", num(depth + 2)},
+       {"duration", num(duration)},
+       {"metrics.steady_start", "40"}});
 }
 
 // For the MuJoCo plant the spectra are the load of the MJCF's hull, not of
