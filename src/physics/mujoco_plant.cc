@@ -207,37 +207,8 @@ bool MujocoPlant::advance(const Vector2& u_cmd, double period) {
 }
 
 void MujocoPlant::check_health(double t_after) {
-  const mjData* d = data_.get();
-  const mjModel* m = model_.get();
-  std::ostringstream os;
-  // MuJoCo resets the data itself on a bad qacc; its warning counters say so.
-  const char* what[] = {"qpos", "qvel", "qacc"};
-  const int codes[] = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC};
-  for (int i = 0; i < 3; ++i) {
-    if (d->warning[codes[i]].number > 0) {
-      os << "MuJoCo reported a bad " << what[i] << " (NaN, Inf or huge value) near t = " << t_after
-         << " s: the physics blew up";
-      const std::string text = take_mujoco_warning();
-      if (!text.empty()) os << " (" << text << ")";
-      failure_ = os.str();
-      return;
-    }
-  }
-  for (int i = 0; i < m->nq; ++i) {
-    if (!std::isfinite(d->qpos[i])) {
-      os << "qpos[" << i << "] is not finite at t = " << d->time << " s";
-      failure_ = os.str();
-      return;
-    }
-  }
-  for (int i = 0; i < m->nv; ++i) {
-    if (!std::isfinite(d->qvel[i]) || std::abs(d->qvel[i]) > 1e3) {
-      os << "qvel[" << i << "] = " << d->qvel[i] << " at t = " << d->time
-         << " s: the physics blew up";
-      failure_ = os.str();
-      return;
-    }
-  }
+  const std::string why = physics_health_failure(model_.get(), data_.get(), t_after);
+  if (!why.empty()) failure_ = why;
 }
 
 }  // namespace auvdive::physics

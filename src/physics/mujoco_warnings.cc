@@ -2,7 +2,9 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cmath>
 #include <mutex>
+#include <sstream>
 #include <string>
 
 namespace auvdive::physics {
@@ -26,6 +28,35 @@ const char* take_mujoco_warning() {
   taken.swap(last_warning);
   last_warning.clear();
   return taken.c_str();
+}
+
+std::string physics_health_failure(const mjModel* m, const mjData* d, double t_after) {
+  std::ostringstream os;
+  const char* what[] = {"qpos", "qvel", "qacc"};
+  const int codes[] = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC};
+  for (int i = 0; i < 3; ++i) {
+    if (d->warning[codes[i]].number > 0) {
+      os << "MuJoCo reported a bad " << what[i] << " (NaN, Inf or huge value) near t = " << t_after
+         << " s: the physics blew up";
+      const std::string text = take_mujoco_warning();
+      if (!text.empty()) os << " (" << text << ")";
+      return os.str();
+    }
+  }
+  for (int i = 0; i < m->nq; ++i) {
+    if (!std::isfinite(d->qpos[i])) {
+      os << "qpos[" << i << "] is not finite at t = " << d->time << " s";
+      return os.str();
+    }
+  }
+  for (int i = 0; i < m->nv; ++i) {
+    if (!std::isfinite(d->qvel[i]) || std::abs(d->qvel[i]) > 1e3) {
+      os << "qvel[" << i << "] = " << d->qvel[i] << " at t = " << d->time
+         << " s: the physics blew up";
+      return os.str();
+    }
+  }
+  return "";
 }
 
 }  // namespace auvdive::physics
