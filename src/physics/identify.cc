@@ -1,6 +1,7 @@
 #include "src/physics/identify.h"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -13,6 +14,29 @@
 namespace auvdive::physics {
 
 namespace {
+
+// The excitation of a fit: each variable alone at +amp and -amp, then
+// `random_runs` combinations uniform in [-amp, amp] from the seed.
+template <int N>
+std::vector<Eigen::Matrix<double, N, 1>> excitation_design(const double (&amp)[N], int random_runs,
+                                                           std::uint64_t seed) {
+  std::vector<Eigen::Matrix<double, N, 1>> design;
+  for (int i = 0; i < N; ++i) {
+    for (double sign : {1.0, -1.0}) {
+      Eigen::Matrix<double, N, 1> v = Eigen::Matrix<double, N, 1>::Zero();
+      v[i] = sign * amp[i];
+      design.push_back(v);
+    }
+  }
+  std::mt19937_64 rng(seed);
+  auto unit = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2.0 - 1.0; };
+  for (int r = 0; r < random_runs; ++r) {
+    Eigen::Matrix<double, N, 1> v;
+    for (int i = 0; i < N; ++i) v[i] = unit() * amp[i];
+    design.push_back(v);
+  }
+  return design;
+}
 
 // The fit on either plant (the vertical-plane one or the 6-DOF one, whose
 // lateral motion stays zero: the hull is symmetric and the rudder held at
@@ -32,21 +56,7 @@ IdentifiedModel identify_on(PlantT& plant, const IdentifyOptions& opt) {
 
   // One-at-a-time +- runs, then random combinations.
   const double amp[6] = {opt.amp_w, opt.amp_q, opt.amp_z, opt.amp_theta, opt.amp_fin, opt.amp_fin};
-  std::vector<Eigen::Matrix<double, 6, 1>> design;
-  for (int i = 0; i < 6; ++i) {
-    for (double sign : {1.0, -1.0}) {
-      Eigen::Matrix<double, 6, 1> v = Eigen::Matrix<double, 6, 1>::Zero();
-      v[i] = sign * amp[i];
-      design.push_back(v);
-    }
-  }
-  std::mt19937_64 rng(opt.seed);
-  auto unit = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2.0 - 1.0; };
-  for (int r = 0; r < opt.random_runs; ++r) {
-    Eigen::Matrix<double, 6, 1> v;
-    for (int i = 0; i < 6; ++i) v[i] = unit() * amp[i];
-    design.push_back(v);
-  }
+  const auto design = excitation_design(amp, opt.random_runs, opt.seed);
 
   // Least squares for [A B c] in x(k+1) = A x + B u + c (deviations).
   const int n = static_cast<int>(design.size()) + 1;
@@ -134,21 +144,7 @@ IdentifiedLateral identify_lateral_model(const IdentifyOptions& opt) {
     }
     return lateral(plant.pose());
   };
-  std::vector<Eigen::Matrix<double, 5, 1>> design;
-  for (int i = 0; i < 5; ++i) {
-    for (double sign : {1.0, -1.0}) {
-      Eigen::Matrix<double, 5, 1> v = Eigen::Matrix<double, 5, 1>::Zero();
-      v[i] = sign * amp[i];
-      design.push_back(v);
-    }
-  }
-  std::mt19937_64 rng(opt.seed);
-  auto unit = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2.0 - 1.0; };
-  for (int r = 0; r < opt.random_runs; ++r) {
-    Eigen::Matrix<double, 5, 1> v;
-    for (int i = 0; i < 5; ++i) v[i] = unit() * amp[i];
-    design.push_back(v);
-  }
+  const auto design = excitation_design(amp, opt.random_runs, opt.seed);
   const int n = static_cast<int>(design.size()) + 1;
   Eigen::MatrixXd Phi(n, 6), Y(n, 4);
   for (int r = 0; r < n; ++r) {
