@@ -45,12 +45,20 @@ controller:
     # a bias that follows in seconds: the dive from the surface and the
     # out-of-trim vehicles of the mismatch study load it with what the
     # model does not know, and a slow one (0.001) then winds up into a
-    # depth swing of metres
-    bias_noise: 0.01
+    # depth swing of metres (0.02 with the 1.5 s forecast below: mismatch
+    # study 268 passes of 334, 0.01: 263, 0.005: 228)
+    bias_noise: 0.02
     wave_noise: 0.3
     # the pitch load, as an acceleration, is about 8 times smaller than
     # the heave one
     pitch_channel_scale: 0.125
+    # the forecast is used over the first 1.5 s of the horizon (zero
+    # beyond it), about a quarter period of the 1.1 rad/s resonator: run
+    # over the whole 4.5 s, the load the dive from the surface or an
+    # out-of-trim vehicle puts in the estimate (and a resonator off the
+    # sea's true encounter frequency, 0-180 deg in the mismatch study)
+    # drives the plan into 10-12 deg of pitch (README, Offset-free PC-NMOL)
+    forecast_time: 1.5
     depth_noise: 0.01
     pitch_noise_deg: 0.1
 observer:

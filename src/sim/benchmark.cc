@@ -105,9 +105,10 @@ const std::vector<BenchmarkController>& builtin_benchmark_controllers() {
         {"controller.horizon", "45"},
         {"controller.disturbance.model", "wave"},
         {"controller.disturbance.frequency", "1.1"},
-        {"controller.disturbance.bias_noise", "0.01"},
+        {"controller.disturbance.bias_noise", "0.02"},
         {"controller.disturbance.wave_noise", "0.3"},
-        {"controller.disturbance.pitch_channel_scale", "0.125"}}},
+        {"controller.disturbance.pitch_channel_scale", "0.125"},
+        {"controller.disturbance.forecast_time", "1.5"}}},
   };
   return c;
 }
