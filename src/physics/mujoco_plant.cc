@@ -57,13 +57,9 @@ void write_pose(const VehicleParams& p, const SnamePose& pose, mjData* d) {
   }
 }
 
-MujocoPlant::MujocoPlant(const MujocoPlantConfig& config)
-    : config_(config), model_(load_mjcf(config.model_path)), speed_(config.speed) {
-  mjModel* m = model_.get();
-  VehicleParams params = load_vehicle_params(m, config.model_path);
-  apply_perturbation(config.perturb, m, &params);
-  if (config.step.timestep > 0) m->opt.timestep = config.step.timestep;
-  switch (config.step.integrator) {
+DataPtr make_stepping_data(const MujocoStepSettings& step, const std::string& path, mjModel* m) {
+  if (step.timestep > 0) m->opt.timestep = step.timestep;
+  switch (step.integrator) {
     case MujocoIntegrator::kEuler:
       m->opt.integrator = mjINT_EULER;
       break;
@@ -76,9 +72,18 @@ MujocoPlant::MujocoPlant(const MujocoPlantConfig& config)
     case MujocoIntegrator::kAsModel:
       break;
   }
-  data_.reset(mj_makeData(m));
-  if (!data_) throw std::invalid_argument(config.model_path + ": MuJoCo could not allocate data");
-  mj_setConst(m, data_.get());
+  DataPtr d(mj_makeData(m));
+  if (!d) throw std::invalid_argument(path + ": MuJoCo could not allocate data");
+  mj_setConst(m, d.get());
+  return d;
+}
+
+MujocoPlant::MujocoPlant(const MujocoPlantConfig& config)
+    : config_(config), model_(load_mjcf(config.model_path)), speed_(config.speed) {
+  mjModel* m = model_.get();
+  VehicleParams params = load_vehicle_params(m, config.model_path);
+  apply_perturbation(config.perturb, m, &params);
+  data_ = make_stepping_data(config.step, config.model_path, m);
   hydro_ = std::make_unique<Hydrodynamics>(std::move(params), config.waves,
                                            config.step.wave_update_period, config.wave_scale,
                                            config.step.wave_surge_force);

@@ -66,6 +66,11 @@ struct RudderSettings {
   double rate_limit = 5.0 * M_PI / 180.0;  // [rad/s]
 };
 
+// Applies the step settings (timestep, integrator) to a loaded and
+// perturbed model and makes its data, with the constants recomputed.
+// Throws std::invalid_argument naming `path` if MuJoCo cannot allocate it.
+DataPtr make_stepping_data(const MujocoStepSettings& step, const std::string& path, mjModel* m);
+
 struct MujocoPlantConfig {
   std::string model_path;
   double speed = 1.832;  // surge speed the thruster holds [m/s]

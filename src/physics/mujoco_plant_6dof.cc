@@ -32,23 +32,7 @@ MujocoPlant6dof::MujocoPlant6dof(const MujocoPlantConfig& config)
   mjModel* m = model_.get();
   Vehicle6dofParams params = load_vehicle_6dof_params(m, config.model_path);
   apply_perturbation_6dof(config.perturb, m, &params);
-  if (config.step.timestep > 0) m->opt.timestep = config.step.timestep;
-  switch (config.step.integrator) {
-    case MujocoIntegrator::kEuler:
-      m->opt.integrator = mjINT_EULER;
-      break;
-    case MujocoIntegrator::kRk4:
-      m->opt.integrator = mjINT_RK4;
-      break;
-    case MujocoIntegrator::kImplicit:
-      m->opt.integrator = mjINT_IMPLICIT;
-      break;
-    case MujocoIntegrator::kAsModel:
-      break;
-  }
-  data_.reset(mj_makeData(m));
-  if (!data_) throw std::invalid_argument(config.model_path + ": MuJoCo could not allocate data");
-  mj_setConst(m, data_.get());
+  data_ = make_stepping_data(config.step, config.model_path, m);
   hydro_ = std::make_unique<Hydrodynamics6dof>(std::move(params), config.waves,
                                                config.step.wave_update_period, config.wave_scale,
                                                config.step.wave_surge_force);
